@@ -1,0 +1,14 @@
+# The engine: plain C++20 on Eigen and FFTW. It links no Qt, on purpose: every estimator
+# here could run sample by sample on a vehicle ECU.
+add_library(ridescope_engine
+  src/channel_catalog.cpp
+  src/ride.cpp
+  src/resample.cpp
+  src/range_stats.cpp
+  src/minmax_pyramid.cpp
+)
+add_library(ridescope::engine ALIAS ridescope_engine)
+target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ridescope_engine PUBLIC Eigen3::Eigen PkgConfig::FFTW3)
+ridescope_warnings(ridescope_engine)
+ridescope_sanitize(ridescope_engine)

@@ -1,0 +1,13 @@
+# Importers turn files into the engine's ride model. Pure functions: a config in, a result
+# out, warnings as data, progress and cancel through a callback. They may use Qt Core.
+add_library(ridescope_importers
+  import_error.cpp
+  csv_importer.cpp
+  ride_loader.cpp
+)
+add_library(ridescope::importers ALIAS ridescope_importers)
+target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ridescope_importers PUBLIC ridescope::engine Qt6::Core)
+ridescope_warnings(ridescope_importers)
+ridescope_sanitize(ridescope_importers)
+ridescope_qt_definitions(ridescope_importers)

@@ -1,0 +1,1 @@
+#include "importers/ride_loader.h"

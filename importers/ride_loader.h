@@ -1,0 +1,24 @@
+#pragma once
+// Opening a ride file of any supported format: reads the bytes, records the file's sha256,
+// and hands them to the importer the file's format calls for.
+
+#include "importers/import_error.h"
+#include "ridescope/engine/ride.h"
+
+#include <string>
+#include <vector>
+
+namespace ridescope {
+
+struct LoadedRide {
+  Ride ride;
+  std::vector<ImportWarning> warnings;
+};
+
+// Throws ImportError for an unreadable or bad file, ImportCanceled when `progress` cancels.
+LoadedRide loadRideFile(const std::string& path, const ImportProgress& progress = {});
+
+// File-name patterns of the formats loadRideFile reads, for open dialogs ("*.csv" …).
+std::vector<std::string> readableRidePatterns();
+
+}  // namespace ridescope

@@ -1,0 +1,11 @@
+# The views: Qt Widgets and QCustomPlot on top of the engine's ride model.
+add_library(ridescope_widgets
+  ride_collection.cpp
+)
+add_library(ridescope::widgets ALIAS ridescope_widgets)
+target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ridescope_widgets PUBLIC ridescope::engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+                                               QCustomPlotQt6::QCustomPlotQt6)
+set_target_properties(ridescope_widgets PROPERTIES AUTOMOC ON)
+ridescope_warnings(ridescope_widgets)
+ridescope_qt_definitions(ridescope_widgets)
