@@ -6,6 +6,7 @@ add_library(ridescope_engine
   src/resample.cpp
   src/range_stats.cpp
   src/minmax_pyramid.cpp
+  src/analysis.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
