@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine (as root) and builds ridescope.
+#   scripts/setup.sh run    install, build, and show the sample ride (GUI; headless analysis
+#                           when there is no display)
+#   scripts/setup.sh test   install, build, and run the whole test suite, including the
+#                           engine and importer tests under ASan and UBSan
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-}
+case "$mode" in run|test) ;; *) echo "usage: scripts/setup.sh run|test" >&2; exit 2 ;; esac
+
+install_packages() {
+  local packages
+  packages=$(grep -v '^#' scripts/debian-packages.txt | tr '\n' ' ')
+  if ! dpkg -s $packages >/dev/null 2>&1; then
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $packages
+  fi
+}
+
+jobs=$(nproc)
+install_packages
+cmake --preset default
+cmake --build --preset default -j "$jobs"
+
+if [ "$mode" = run ]; then
+  sample=tests/data/rides/short_ride.csv
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    exec build/default/app/ridescope "$sample"
+  fi
+  echo "No display: analysing $sample headless into out/sample"
+  build/default/app/ridescope analyze "$sample" --out out/sample
+  exec cat out/sample/profile.json
+fi
+
+ctest --preset default -j "$jobs"
+cmake --preset sanitize
+cmake --build --preset sanitize -j "$jobs"
+ctest --preset sanitize -j "$jobs"
