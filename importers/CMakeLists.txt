@@ -4,6 +4,9 @@ add_library(ridescope_importers
   import_error.cpp
   csv_importer.cpp
   ride_loader.cpp
+  atomic_file.cpp
+  profile_json.cpp
+  series_csv.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

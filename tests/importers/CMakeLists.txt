@@ -1,0 +1,7 @@
+# The CSV ride-log importer and the ride file loader (channels.md, "CSV ride logs").
+ridescope_gtest(test_csv_importer SANITIZE
+  SOURCES test_csv_importer.cpp
+  LIBS ridescope::importers)
+ridescope_gtest(test_ride_loader SANITIZE
+  SOURCES test_ride_loader.cpp
+  LIBS ridescope::importers)
