@@ -1,0 +1,9 @@
+# The application end to end: the `ridescope` executable headless, and the main window.
+ridescope_gtest(test_cli SOURCES test_cli.cpp LIBS Qt6::Core)
+add_dependencies(test_cli ridescope)
+target_compile_definitions(test_cli PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>")
+
+ridescope_gtest(test_main_window GUI SOURCES test_main_window.cpp test_translations.cpp
+  LIBS ridescope::app Qt6::Test)
+qt_add_resources(test_main_window "test_translations" PREFIX "/i18n" BASE ${PROJECT_BINARY_DIR}/app
+  FILES ${RIDESCOPE_QM_FILES})

@@ -1,0 +1,7 @@
+#include "app/app_info.h"
+
+namespace ridescope {
+
+QString softwareVersion() { return QStringLiteral(RIDESCOPE_VERSION); }
+
+}  // namespace ridescope

@@ -1,0 +1,98 @@
+// `ridescope analyze` (cli.md): the full pipeline of one ride, headless.
+
+#include "app/app_info.h"
+#include "app/cli/command.h"
+#include "importers/atomic_file.h"
+#include "importers/profile_json.h"
+#include "importers/ride_loader.h"
+#include "importers/series_csv.h"
+#include "ridescope/engine/analysis.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+
+namespace ridescope::cli {
+namespace {
+const QStringList kWrittenFormats{QStringLiteral("json"), QStringLiteral("csv")};
+const QStringList kLaterFormats{QStringLiteral("html"), QStringLiteral("pdf")};
+const QStringList kLaterOptions{QStringLiteral("--gps"), QStringLiteral("--gps-offset"), QStringLiteral("--dbc"),
+                                QStringLiteral("--vehicle"), QStringLiteral("--model")};
+}  // namespace
+
+int analyzeCommand(const Context& ctx) {
+  const Arguments& a = ctx.args;
+  if (a.positionals.size() != 1) return ctx.fail(kExitUsage, QStringLiteral("analyze: give exactly one RIDE"));
+  if (!a.options.contains(QStringLiteral("--out"))) return ctx.fail(kExitUsage, QStringLiteral("analyze: --out DIR is required"));
+  for (const QString& option : kLaterOptions) {
+    if (a.has(option)) return ctx.fail(kExitUsage, QStringLiteral("analyze: %1 is not available in this version").arg(option));
+  }
+  QStringList formats = kWrittenFormats;
+  if (a.options.contains(QStringLiteral("--format"))) {
+    formats = a.value(QStringLiteral("--format")).split(QLatin1Char(','), Qt::SkipEmptyParts);
+    for (const QString& f : formats) {
+      if (kLaterFormats.contains(f)) {
+        return ctx.fail(kExitUsage, QStringLiteral("analyze: format '%1' is not available in this version").arg(f));
+      }
+      if (!kWrittenFormats.contains(f)) return ctx.fail(kExitUsage, QStringLiteral("analyze: unknown format '%1'").arg(f));
+    }
+  }
+  const QString ride_path = a.positionals.first();
+  if (!QFileInfo::exists(ride_path)) return ctx.fail(kExitBadInput, QStringLiteral("%1: no such file").arg(ride_path));
+
+  LoadedRide loaded;
+  try {
+    auto progress = ctx.progress(QStringLiteral("loading"));
+    loaded = loadRideFile(ride_path.toStdString(), [&progress](std::size_t done, std::size_t total) {
+      return progress(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0);
+    });
+  } catch (const ImportCanceled&) {
+    return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
+  } catch (const ImportError& e) {
+    return ctx.fail(kExitBadInput, QString::fromStdString(e.what()));
+  }
+  for (const ImportWarning& w : loaded.warnings) {
+    ctx.streams.err << "ridescope: warning: " << ride_path.toStdString();
+    if (w.line) ctx.streams.err << ':' << w.line;
+    ctx.streams.err << ": " << w.message << '\n';
+  }
+
+  AnalysisResult result;
+  try {
+    result = analyzeRide(loaded.ride, {}, ctx.progress(QStringLiteral("analysing")));
+  } catch (const AnalysisCanceled&) {
+    return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
+  } catch (const MissingChannels& e) {
+    return ctx.fail(kExitBadInput, QStringLiteral("%1: %2").arg(ride_path, QString::fromStdString(e.what())));
+  }
+
+  const QString out_dir = a.value(QStringLiteral("--out"));
+  if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
+  const ProfileContext context{softwareVersion(), QString::fromStdString(loaded.ride.metadata.vehicle),
+                               QString::fromStdString(loaded.ride.metadata.source_sha256)};
+  QJsonArray written;
+  try {
+    if (formats.contains(QStringLiteral("json"))) {
+      const QString path = QDir(out_dir).filePath(QStringLiteral("profile.json"));
+      writeFileAtomically(path, profileJsonBytes(result, context));
+      written.append(path);
+    }
+    if (formats.contains(QStringLiteral("csv"))) {
+      const QString path = QDir(out_dir).filePath(QStringLiteral("series.csv"));
+      writeFileAtomically(path, [&result](QIODevice& out) { writeSeriesCsv(out, result); });
+      written.append(path);
+    }
+  } catch (const WriteError& e) {
+    return ctx.fail(kExitFailure, QString::fromStdString(e.what()));
+  }
+
+  QStringList lines;
+  for (const auto& p : written) lines << QStringLiteral("wrote %1").arg(p.toString());
+  ctx.result(QJsonObject{{QStringLiteral("ride"), ride_path},
+                         {QStringLiteral("outputs"), written},
+                         {QStringLiteral("profile"), profileToJson(result, context)}},
+             lines.join(QLatin1Char('\n')));
+  return kExitOk;
+}
+
+}  // namespace ridescope::cli

@@ -1,0 +1,151 @@
+#include "app/cli/cli.h"
+
+#include "app/app_info.h"
+#include "app/cli/command.h"
+
+#include <QJsonDocument>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include <unistd.h>
+
+namespace ridescope::cli {
+namespace {
+
+QSet<QString> names(std::initializer_list<const char*> list) {
+  QSet<QString> out;
+  for (const char* n : list) out.insert(QString::fromLatin1(n));
+  return out;
+}
+
+std::vector<Command> makeCommands() {
+  return {
+      {"analyze", "ridescope analyze RIDE --out DIR [--format json,csv] [--json]",
+       "Runs the full analysis of one ride log and writes DIR/profile.json (the usage profile)\n"
+       "and DIR/series.csv (t and the canonical channels on the 100 Hz analysis time base).\n"
+       "RIDE is a CSV ride log (channels.md). --format chooses the outputs (default: all\n"
+       "that this version writes: json,csv).",
+       {names({"--out", "--format", "--gps", "--gps-offset", "--dbc", "--vehicle", "--model"}), {}},
+       analyzeCommand},
+      {"convert", "ridescope convert FILE --out FILE.csv|.mat|.rsp", "", {}, {}},
+      {"plot", "ridescope plot RIDE --channels A,B+C,... [--x time|distance] [--size WxH] --png FILE | --svg FILE",
+       "Renders the stacked synchronized plots of the GUI headless: one plot per comma-separated\n"
+       "entry, several channels in one plot joined with '+'.",
+       {names({"--channels", "--x", "--size", "--png", "--svg"}), {}},
+       plotCommand},
+      {"simulate", "ridescope simulate SCENARIO.json --out DIR", "", {}, {}},
+      {"validate", "ridescope validate [loads|road|impacts|all] --out DIR", "", {}, {}},
+      {"rainflow", "ridescope rainflow FILE --column NAME [--bins N]", "", {}, {}},
+      {"roadgen", "ridescope roadgen --class A..H --length M [--dx M] [--seed N] --out FILE", "", {}, {}},
+      {"roadclass", "ridescope roadclass PROFILE [--lateral M]", "", {}, {}},
+      {"train", "ridescope train LABELS --out MODEL.json [--classifier NAME]", "", {}, {}},
+      {"cv", "ridescope cv LABELS [--folds K] [--classifier NAME]", "", {}, {}},
+      {"predict", "ridescope predict MODEL.json FEATURES.csv", "", {}, {}},
+      {"fleet", "ridescope fleet PROFILES... --out DIR", "", {}, {}},
+      {"export", "ridescope export RIDE --rpc FILE.rsp", "", {}, {}},
+  };
+}
+
+const Command* findCommand(const QString& name) {
+  for (const Command& c : commands()) {
+    if (name == QLatin1String(c.name)) return &c;
+  }
+  return nullptr;
+}
+
+void printUsage(std::ostream& os) {
+  os << "Usage: ridescope [FILE...]          the desktop application\n"
+        "       ridescope COMMAND [ARGS...]  headless; every command takes --help and --json\n\n"
+        "Commands:\n";
+  for (const Command& c : commands()) {
+    os << "  " << c.synopsis << (c.run ? "" : "   (not in this version)") << '\n';
+  }
+  os << "\nExit status: 0 done, 1 failure, 2 usage error, 3 bad input.\n";
+}
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = makeCommands();
+  return list;
+}
+
+bool isCommandLine(const QString& word) {
+  return findCommand(word) != nullptr || word == QLatin1String("--help") || word == QLatin1String("-h") ||
+         word == QLatin1String("--version");
+}
+
+bool needsWidgets(const QString& command) { return command == QLatin1String("plot"); }
+
+int Context::fail(int status, const QString& message) const {
+  streams.err << "ridescope: " << message.toStdString() << std::endl;
+  return status;
+}
+
+void Context::result(const QJsonObject& document, const QString& text) const {
+  if (json()) {
+    streams.out << QJsonDocument(document).toJson(QJsonDocument::Compact).toStdString() << std::endl;
+  } else if (!text.isEmpty()) {
+    streams.out << text.toStdString() << std::endl;
+  }
+}
+
+std::function<bool(double)> Context::progress(const QString& label) const {
+  auto last = std::make_shared<int>(-1);
+  const std::string text = label.toStdString();
+  // On a terminal one line that counts up; into a file or pipe a line every 25 %.
+  const bool terminal = &streams.err == &std::cerr && isatty(STDERR_FILENO);
+  return [this, last, text, terminal](double fraction) {
+    const int percent = std::clamp(static_cast<int>(fraction * 100.0), 0, 100);
+    const int step = terminal ? percent : percent / 25 * 25;
+    if (step != *last) {
+      *last = step;
+      if (terminal) {
+        streams.err << '\r' << text << ' ' << step << " %" << (step == 100 ? "\n" : "") << std::flush;
+      } else {
+        streams.err << text << ' ' << step << " %\n";
+      }
+    }
+    return !interrupted.load();
+  };
+}
+
+int run(const QStringList& args, Streams streams, const std::atomic<bool>& interrupted) {
+  const QString name = args.value(0);
+  if (name == QLatin1String("--help") || name == QLatin1String("-h")) {
+    printUsage(streams.out);
+    return kExitOk;
+  }
+  if (name == QLatin1String("--version")) {
+    streams.out << "ridescope " << softwareVersion().toStdString() << '\n';
+    return kExitOk;
+  }
+  const Command* command = findCommand(name);
+  if (!command) {
+    printUsage(streams.err);
+    return kExitUsage;
+  }
+  ArgumentSpec spec = command->spec;
+  spec.flags.insert(QStringLiteral("--json"));
+  spec.flags.insert(QStringLiteral("--help"));
+  QString error;
+  std::optional<Arguments> parsed = parseArguments(args.mid(1), spec, error);
+  const Context ctx{parsed.value_or(Arguments{}), streams, interrupted};
+  if (!parsed) return ctx.fail(kExitUsage, QStringLiteral("%1: %2 (see ridescope %1 --help)").arg(name, error));
+  if (parsed->flags.contains(QStringLiteral("--help"))) {
+    streams.out << "Usage: " << command->synopsis << "\n\n" << command->help << '\n';
+    return kExitOk;
+  }
+  if (!command->run) {
+    return ctx.fail(kExitUsage, QStringLiteral("'%1' is not available in this version").arg(name));
+  }
+  try {
+    return command->run(ctx);
+  } catch (const std::exception& e) {
+    return ctx.fail(kExitFailure, QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace ridescope::cli

@@ -1,0 +1,30 @@
+#pragma once
+// Loads one ride file in a worker thread and hands the immutable ride to the main thread.
+
+#include "app/task.h"
+#include "importers/ride_loader.h"
+
+#include <memory>
+
+namespace ridescope {
+
+class LoadRideTask : public Task {
+  Q_OBJECT
+ public:
+  explicit LoadRideTask(QString path, QObject* parent = nullptr);
+
+  const QString& path() const { return path_; }
+  // Valid after a successful finish.
+  std::shared_ptr<const Ride> ride() const { return ride_; }
+  const std::vector<ImportWarning>& warnings() const { return warnings_; }
+
+ protected:
+  bool run(QString& error) override;
+
+ private:
+  QString path_;
+  std::shared_ptr<const Ride> ride_;
+  std::vector<ImportWarning> warnings_;
+};
+
+}  // namespace ridescope

@@ -1,0 +1,269 @@
+#include "app/main_window.h"
+
+#include "app/default_layout.h"
+#include "app/ride_controller.h"
+#include "app/settings.h"
+#include "importers/ride_loader.h"
+#include "widgets/channel_browser.h"
+#include "widgets/plot_area.h"
+#include "widgets/plot_layout.h"
+#include "widgets/range_stats_panel.h"
+#include "widgets/ride_collection.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QToolButton>
+
+namespace ridescope {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      rides_(new RideCollection(this)),
+      controller_(new RideController(rides_, this)),
+      plots_(new PlotArea(rides_, this)) {
+  setObjectName(QStringLiteral("MainWindow"));
+  setWindowTitle(tr("ridescope"));
+  setCentralWidget(plots_);
+  setAcceptDrops(true);
+  createDocks();
+  createActions();
+  createStatusBar();
+
+  connect(controller_, &RideController::rideOpened, this, [this](int id, const QString&) { onRideOpened(id); });
+  connect(controller_, &RideController::openFailed, this, &MainWindow::onOpenFailed);
+  connect(browser_, &ChannelBrowser::traceActivated, this, [this](const TraceRef& trace) {
+    plots_->addTrace(plots_->plotCount(), trace);
+  });
+
+  resize(1400, 900);
+  restoreGeometry(Settings::window_geometry.value());
+  restoreState(Settings::window_state.value());
+}
+
+MainWindow::~MainWindow() { controller_->cancelAll(); }
+
+void MainWindow::createDocks() {
+  browser_ = new ChannelBrowser(rides_, this);
+  auto* browser_dock = new QDockWidget(tr("Channels"), this);
+  browser_dock->setObjectName(QStringLiteral("ChannelsDock"));
+  browser_dock->setWidget(browser_);
+  addDockWidget(Qt::LeftDockWidgetArea, browser_dock);
+
+  stats_ = new RangeStatsPanel(plots_, rides_, this);
+  auto* stats_dock = new QDockWidget(tr("Statistics of the selected range"), this);
+  stats_dock->setObjectName(QStringLiteral("StatisticsDock"));
+  stats_dock->setWidget(stats_);
+  addDockWidget(Qt::BottomDockWidgetArea, stats_dock);
+}
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open ride…"), this, &MainWindow::openDialog);
+  open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  file->addSeparator();
+  file->addAction(tr("&Save layout…"), this, &MainWindow::saveLayoutDialog);
+  file->addAction(tr("&Load layout…"), this, &MainWindow::loadLayoutDialog);
+  file->addAction(tr("&Export plots as image…"), this, &MainWindow::exportImageDialog);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  auto* axis = new QActionGroup(this);
+  QAction* time = view->addAction(tr("X axis: &time"));
+  QAction* distance = view->addAction(tr("X axis: &distance"));
+  for (QAction* a : {time, distance}) {
+    a->setCheckable(true);
+    axis->addAction(a);
+  }
+  time->setChecked(true);
+  connect(time, &QAction::triggered, this, [this] { plots_->setXAxisMode(XAxisMode::Time); });
+  connect(distance, &QAction::triggered, this, [this] { plots_->setXAxisMode(XAxisMode::Distance); });
+  QAction* fit = view->addAction(tr("&Fit all"), plots_, &PlotArea::fitAll);
+  fit->setShortcut(Qt::Key_Home);
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  view->addSeparator();
+  QMenu* language = view->addMenu(tr("&Language"));
+  auto* languages = new QActionGroup(this);
+  const QString current = Settings::language.value();
+  for (const auto& [code, label] : {std::pair{QStringLiteral(""), tr("System default")},
+                                    std::pair{QStringLiteral("en"), QStringLiteral("English")},
+                                    std::pair{QStringLiteral("de"), QStringLiteral("Deutsch")}}) {
+    QAction* a = language->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(code == current);
+    languages->addAction(a);
+    connect(a, &QAction::triggered, this, [this, code] { setLanguage(code); });
+  }
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About ridescope"), this, [this] {
+    QMessageBox::about(this, tr("About ridescope"),
+                       tr("ridescope %1\nCustomer usage profiles of two-wheeled vehicles from ride logs.")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::createStatusBar() {
+  cursor_label_ = new QLabel(this);
+  statusBar()->addWidget(cursor_label_, 1);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QToolButton::clicked, controller_, &RideController::cancelAll);
+  connect(controller_, &RideController::loadStarted, this, [this](const QString& path) {
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+    statusBar()->showMessage(tr("Loading %1…").arg(QFileInfo(path).fileName()));
+  });
+  connect(controller_, &RideController::progressChanged, this,
+          [this](double f) { progress_->setValue(static_cast<int>(f * 100.0)); });
+  connect(controller_, &RideController::idle, this, [this] {
+    progress_->hide();
+    cancel_->hide();
+    statusBar()->clearMessage();
+  });
+  connect(controller_, &RideController::openCanceled, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Loading %1 canceled").arg(QFileInfo(path).fileName()), 5000);
+  });
+  connect(plots_, &PlotArea::cursorMoved, this, [this](double x) {
+    const bool distance = plots_->xAxisMode() == XAxisMode::Distance;
+    cursor_label_->setText(distance ? tr("Cursor at %1 m").arg(x, 0, 'f', 1) : tr("Cursor at %1 s").arg(x, 0, 'f', 2));
+  });
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+  for (const QString& p : paths) controller_->open(p);
+}
+
+void MainWindow::onRideOpened(int id) {
+  active_ride_ = id;
+  const OpenRide* ride = rides_->find(id);
+  if (!ride) return;
+  if (plots_->plotCount() == 0) {
+    plots_->applyLayout(defaultLayout(*ride->ride), id);
+    plots_->fitAll();
+  }
+  setWindowTitle(tr("%1 — ridescope").arg(ride->name));
+  rebuildRecentMenu();
+}
+
+void MainWindow::onOpenFailed(const QString& path, const QString& error) {
+  auto* box = new QMessageBox(QMessageBox::Critical, tr("Cannot open ride"),
+                              tr("%1 could not be opened; nothing of it was loaded.").arg(QFileInfo(path).fileName()),
+                              QMessageBox::Ok, this);
+  box->setInformativeText(error);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setObjectName(QStringLiteral("OpenFailedDialog"));
+  box->open();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = Settings::recent_files.value();
+  for (const QString& f : files) {
+    recent_menu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFiles({f}); })->setToolTip(f);
+  }
+  recent_menu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::openDialog() {
+  QStringList patterns;
+  for (const std::string& p : readableRidePatterns()) patterns << QString::fromStdString(p);
+  const QStringList paths = QFileDialog::getOpenFileNames(
+      this, tr("Open ride"), Settings::last_folder.value(),
+      tr("Ride logs (%1);;All files (*)").arg(patterns.join(QLatin1Char(' '))));
+  if (paths.isEmpty()) return;
+  Settings::last_folder.setValue(QFileInfo(paths.first()).absolutePath());
+  openFiles(paths);
+}
+
+bool MainWindow::saveLayout(const QString& path, QString* error) const {
+  return saveLayoutFile(path, plots_->layout(), error);
+}
+
+bool MainWindow::loadLayout(const QString& path, QString* error) {
+  const std::optional<PlotLayout> layout = loadLayoutFile(path, error);
+  if (!layout) return false;
+  const QStringList missing = plots_->applyLayout(*layout, active_ride_);
+  plots_->fitAll();
+  if (!missing.isEmpty()) {
+    statusBar()->showMessage(tr("This ride has no channel %1").arg(missing.join(QStringLiteral(", "))), 8000);
+  }
+  return true;
+}
+
+void MainWindow::saveLayoutDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save layout"), Settings::last_folder.value(),
+                                                    tr("Layouts (*.json)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!saveLayout(path, &error)) QMessageBox::warning(this, tr("Cannot save layout"), error);
+}
+
+void MainWindow::loadLayoutDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load layout"), Settings::last_folder.value(),
+                                                    tr("Layouts (*.json)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!loadLayout(path, &error)) QMessageBox::warning(this, tr("Cannot load layout"), error);
+}
+
+void MainWindow::exportImageDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"), Settings::last_folder.value(),
+                                                    tr("PNG image (*.png);;SVG drawing (*.svg)"));
+  if (path.isEmpty()) return;
+  if (!plots_->exportImage(path, plots_->width(), plots_->height())) {
+    QMessageBox::warning(this, tr("Cannot export"), tr("%1 could not be written.").arg(path));
+  }
+}
+
+void MainWindow::setLanguage(const QString& code) {
+  Settings::language.setValue(code);
+  statusBar()->showMessage(tr("The language changes when ridescope starts next."), 8000);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  Settings::window_geometry.setValue(saveGeometry());
+  Settings::window_state.setValue(saveState());
+  controller_->cancelAll();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  }
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  openFiles(paths);
+}
+
+}  // namespace ridescope

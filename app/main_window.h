@@ -1,0 +1,68 @@
+#pragma once
+// The review window: it arranges the views (channel browser and statistics in docks, the
+// synchronized plots in the middle) and wires them to the controllers. The logic lives in
+// the controllers and the views, not here.
+
+#include <QMainWindow>
+
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QToolButton;
+
+namespace ridescope {
+
+class ChannelBrowser;
+class PlotArea;
+class RangeStatsPanel;
+class RideCollection;
+class RideController;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void openFiles(const QStringList& paths);
+
+  RideCollection* rides() const { return rides_; }
+  RideController* rideController() const { return controller_; }
+  PlotArea* plotArea() const { return plots_; }
+  ChannelBrowser* channelBrowser() const { return browser_; }
+  RangeStatsPanel* statsPanel() const { return stats_; }
+
+  bool saveLayout(const QString& path, QString* error = nullptr) const;
+  bool loadLayout(const QString& path, QString* error = nullptr);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void createActions();
+  void createDocks();
+  void createStatusBar();
+  void rebuildRecentMenu();
+  void onRideOpened(int id);
+  void onOpenFailed(const QString& path, const QString& error);
+  void openDialog();
+  void saveLayoutDialog();
+  void loadLayoutDialog();
+  void exportImageDialog();
+  void setLanguage(const QString& code);
+
+  RideCollection* rides_;
+  RideController* controller_;
+  PlotArea* plots_;
+  ChannelBrowser* browser_ = nullptr;
+  RangeStatsPanel* stats_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancel_ = nullptr;
+  QLabel* cursor_label_ = nullptr;
+  int active_ride_ = 0;
+};
+
+}  // namespace ridescope

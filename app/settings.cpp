@@ -1,0 +1,19 @@
+#include "app/settings.h"
+
+namespace ridescope {
+
+const SettingEntry<QByteArray> Settings::window_geometry{"window/geometry", {}};
+const SettingEntry<QByteArray> Settings::window_state{"window/state", {}};
+const SettingEntry<QStringList> Settings::recent_files{"files/recent", {}};
+const SettingEntry<QString> Settings::last_folder{"files/last_folder", {}};
+const SettingEntry<QString> Settings::language{"ui/language", {}};
+
+void Settings::addRecentFile(const QString& path) {
+  QStringList files = recent_files.value();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  recent_files.setValue(files);
+}
+
+}  // namespace ridescope

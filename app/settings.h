@@ -1,0 +1,39 @@
+#pragma once
+// Typed settings of the application: one registry, no string keys scattered through the
+// code. Each entry knows its key, its type and its default.
+
+#include <QByteArray>
+#include <QSettings>
+#include <QString>
+#include <QStringList>
+#include <QVariant>
+
+namespace ridescope {
+
+template <typename T>
+class SettingEntry {
+ public:
+  SettingEntry(const char* key, T default_value) : key_(QString::fromLatin1(key)), default_(std::move(default_value)) {}
+
+  T value() const { return QSettings().value(key_, QVariant::fromValue(default_)).template value<T>(); }
+  void setValue(const T& v) const { QSettings().setValue(key_, QVariant::fromValue(v)); }
+  const QString& key() const { return key_; }
+
+ private:
+  QString key_;
+  T default_;
+};
+
+struct Settings {
+  static const SettingEntry<QByteArray> window_geometry;
+  static const SettingEntry<QByteArray> window_state;
+  static const SettingEntry<QStringList> recent_files;
+  static const SettingEntry<QString> last_folder;
+  static const SettingEntry<QString> language;  // "" = the system's, "en", "de"
+  static constexpr int kMaxRecentFiles = 10;
+
+  // Puts `path` first in the recent files, without duplicates, at most kMaxRecentFiles.
+  static void addRecentFile(const QString& path);
+};
+
+}  // namespace ridescope

@@ -1,0 +1,181 @@
+// The headless command line as a user runs it: the real executable, its exit statuses,
+// its files and its messages (cli.md).
+
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  QString out;
+  QString err;
+};
+
+Run ridescope(const QStringList& args) {
+  QProcess p;
+  p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), args);
+  EXPECT_TRUE(p.waitForFinished(120'000));
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString shortRide() { return QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/rides/short_ride.csv"); }
+
+QJsonObject readJson(const QString& path) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
+  const QString path = dir.filePath(name);
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(text);
+  return path;
+}
+
+}  // namespace
+
+TEST(Analyze, WritesTheProfileOfTheRide) {
+  QTemporaryDir out;
+  const Run r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  const QJsonObject profile = readJson(out.filePath(QStringLiteral("profile.json")));
+  EXPECT_EQ(profile[QStringLiteral("schema")].toString(), QStringLiteral("ridescope.profile/1"));
+  // sha256sum (coreutils) of tests/data/rides/short_ride.csv.
+  EXPECT_EQ(profile[QStringLiteral("software")][QStringLiteral("input_sha256")].toString(),
+            QStringLiteral("ed6aa21ee39b68dac7a34dcbd5e0ffce6aed3007a562642b98534bebed3659d6"));
+  const QJsonObject ride = profile[QStringLiteral("ride")].toObject();
+  EXPECT_DOUBLE_EQ(ride[QStringLiteral("duration_s")].toDouble(), 60.0);
+  EXPECT_EQ(ride[QStringLiteral("samples")].toInt(), 6001);
+  EXPECT_DOUBLE_EQ(ride[QStringLiteral("sample_rate_hz")].toDouble(), 100.0);
+  // The trapezoid of the file's v column, computed with Python's csv module: 763.3414 m.
+  EXPECT_NEAR(ride[QStringLiteral("distance_m")].toDouble(), 763.3414, 1e-3);
+  // Sections of estimators this version does not have are absent, not faked.
+  for (const char* key : {"mass", "hilliness", "curves", "roughness", "impacts", "loads"}) {
+    EXPECT_FALSE(profile.contains(QLatin1String(key))) << key;
+  }
+}
+
+TEST(Analyze, SeriesIsTheRideOnTheAnalysisBaseInSIUnits) {
+  QTemporaryDir out;
+  ASSERT_EQ(ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(),
+                       QStringLiteral("--format"), QStringLiteral("csv")})
+                .status,
+            0);
+  EXPECT_FALSE(QFile::exists(out.filePath(QStringLiteral("profile.json"))));
+  QFile f(out.filePath(QStringLiteral("series.csv")));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().split('\n');
+  const QList<QByteArray> header = lines[0].split(',');
+  EXPECT_EQ(header.first(), "t");
+  ASSERT_TRUE(header.contains("v"));
+  EXPECT_FALSE(header.contains("coolant_temp"));  // an extra channel is no input of the analysis
+  EXPECT_EQ(lines.size(), 6001 + 2);              // header, rows, the empty string after the last newline
+  // Line 1002 holds t = 10.00 s; the file says v = 50.040 km/h there.
+  const QList<QByteArray> row = lines[1001].split(',');
+  EXPECT_DOUBLE_EQ(row[0].toDouble(), 10.0);
+  EXPECT_NEAR(row[header.indexOf("v")].toDouble(), 50.040 / 3.6, 1e-12);
+  // roll[deg] 0 on the straight; the curve at 30 s: atan(v²/(g r)) with v = 50.04 km/h, r = 40 m.
+  const QList<QByteArray> curve = lines[3001].split(',');
+  EXPECT_NEAR(curve[header.indexOf("roll")].toDouble(), std::atan(std::pow(50.04 / 3.6, 2) / (9.80665 * 40.0)), 2e-3);
+}
+
+TEST(Analyze, JsonOnStdout) {
+  QTemporaryDir out;
+  const Run r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
+  ASSERT_EQ(r.status, 0);
+  QJsonParseError error;
+  const QJsonObject doc = QJsonDocument::fromJson(r.out.toUtf8(), &error).object();
+  ASSERT_EQ(error.error, QJsonParseError::NoError) << r.out.toStdString();
+  EXPECT_EQ(doc[QStringLiteral("outputs")].toArray().size(), 2);
+  EXPECT_EQ(doc[QStringLiteral("profile")][QStringLiteral("ride")][QStringLiteral("samples")].toInt(), 6001);
+}
+
+TEST(Analyze, BadFileIsExitThreeWithFileAndLineAndWritesNothing) {
+  QTemporaryDir dir;
+  const QString bad = writeFile(dir, QStringLiteral("bad.csv"), "t,v\n0,1\n0.01,2,3\n");
+  const QString out = dir.filePath(QStringLiteral("out"));
+  const Run r = ridescope({QStringLiteral("analyze"), bad, QStringLiteral("--out"), out});
+  EXPECT_EQ(r.status, 3);
+  EXPECT_TRUE(r.err.contains(bad + QStringLiteral(":3:"))) << r.err.toStdString();
+  EXPECT_FALSE(QDir(out).exists());
+}
+
+TEST(Analyze, MissingFileIsBadInput) {
+  QTemporaryDir out;
+  const Run r = ridescope({QStringLiteral("analyze"), QStringLiteral("no-such-ride.csv"), QStringLiteral("--out"), out.path()});
+  EXPECT_EQ(r.status, 3);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("no-such-ride.csv")));
+}
+
+TEST(Usage, ErrorsAreExitTwo) {
+  QTemporaryDir out;
+  const QString ride = shortRide();
+  for (const QStringList& args : {QStringList{QStringLiteral("analyze")},
+                                  QStringList{QStringLiteral("analyze"), ride},
+                                  QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out")},
+                                  QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out"), out.path(),
+                                              QStringLiteral("--bogus")},
+                                  QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out"), out.path(),
+                                              QStringLiteral("--format"), QStringLiteral("xls")},
+                                  QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out"), out.path(),
+                                              QStringLiteral("--format"), QStringLiteral("pdf")},
+                                  QStringList{QStringLiteral("fleet"), ride, QStringLiteral("--out"), out.path()}}) {
+    const Run r = ridescope(args);
+    EXPECT_EQ(r.status, 2) << args.join(QLatin1Char(' ')).toStdString();
+    EXPECT_TRUE(r.err.startsWith(QStringLiteral("ridescope: "))) << r.err.toStdString();
+  }
+  EXPECT_TRUE(QDir(out.path()).isEmpty());
+}
+
+TEST(Usage, HelpListsEveryCommandOfTheSpec) {
+  const Run r = ridescope({QStringLiteral("--help")});
+  EXPECT_EQ(r.status, 0);
+  for (const char* c : {"analyze", "convert", "plot", "simulate", "validate", "rainflow", "roadgen", "roadclass",
+                        "train", "cv", "predict", "fleet", "export"}) {
+    EXPECT_TRUE(r.out.contains(QStringLiteral("ridescope %1").arg(QLatin1String(c)))) << c;
+  }
+  const Run sub = ridescope({QStringLiteral("analyze"), QStringLiteral("--help")});
+  EXPECT_EQ(sub.status, 0);
+  EXPECT_TRUE(sub.out.startsWith(QStringLiteral("Usage: ridescope analyze")));
+}
+
+TEST(Plot, RendersTheStackedPlotsToAPngOfTheGivenSize) {
+  QTemporaryDir out;
+  const QString png = out.filePath(QStringLiteral("plots.png"));
+  const Run r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,ax+ay,roll"),
+                           QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--png"), png});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  QFile f(png);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QByteArray head = f.read(24);
+  ASSERT_TRUE(head.startsWith("\x89PNG"));
+  // The IHDR chunk: width and height, big-endian, at bytes 16 and 20.
+  auto be32 = [&head](int at) {
+    return (static_cast<quint8>(head[at]) << 24) | (static_cast<quint8>(head[at + 1]) << 16) |
+           (static_cast<quint8>(head[at + 2]) << 8) | static_cast<quint8>(head[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 800);
+  EXPECT_EQ(be32(20), 600);
+}
+
+TEST(Plot, UnknownChannelIsBadInput) {
+  QTemporaryDir out;
+  const Run r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,warp_factor"),
+                           QStringLiteral("--png"), out.filePath(QStringLiteral("p.png"))});
+  EXPECT_EQ(r.status, 3);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("warp_factor")));
+  EXPECT_FALSE(QFile::exists(out.filePath(QStringLiteral("p.png"))));
+}

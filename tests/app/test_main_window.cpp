@@ -1,0 +1,129 @@
+// The review window as a user drives it: a ride opens in the worker thread and the plots
+// fill, a bad file is reported and nothing of it stays open, the cursor runs through every
+// plot, a layout survives a save and a load, and a screenshot is left for a person to see.
+
+#include "app/main_window.h"
+#include "app/ride_controller.h"
+#include "app/settings.h"
+#include "widgets/channel_browser.h"
+#include "widgets/plot_area.h"
+#include "widgets/ride_collection.h"
+
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QFile>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace ridescope;
+
+namespace {
+
+QString shortRide() { return QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/rides/short_ride.csv"); }
+
+// Opens `path` and waits for the worker thread to hand the ride over.
+int openAndWait(MainWindow& window, const QString& path) {
+  QSignalSpy opened(window.rideController(), &RideController::rideOpened);
+  window.openFiles({path});
+  if (!opened.wait(30'000)) return 0;
+  return opened.takeFirst().at(0).toInt();
+}
+
+}  // namespace
+
+TEST(MainWindow, OpenedRideFillsThePlots) {
+  MainWindow window;
+  window.show();
+  const int id = openAndWait(window, shortRide());
+  ASSERT_NE(id, 0);
+  EXPECT_EQ(window.rides()->count(), 1);
+  PlotArea* plots = window.plotArea();
+  ASSERT_GE(plots->plotCount(), 4);  // v; ax ay az; roll; s_ft s_rr; Te gear; p_ft p_rr
+  EXPECT_EQ(plots->traces(0).first().channel, QStringLiteral("v"));
+  for (int p = 0; p < plots->plotCount(); ++p) EXPECT_FALSE(plots->traces(p).isEmpty()) << p;
+  // The channel browser lists the ride.
+  EXPECT_EQ(window.channelBrowser()->model()->rowCount(), 1);
+  // The file went to the recent files.
+  EXPECT_EQ(Settings::recent_files.value().value(0), QFileInfo(shortRide()).absoluteFilePath());
+}
+
+TEST(MainWindow, BadFileIsReportedAndNothingStaysOpen) {
+  QTemporaryDir dir;
+  const QString bad = dir.filePath(QStringLiteral("ragged.csv"));
+  {
+    QFile f(bad);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("t,v\n0,1\n0.01\n");
+  }
+  MainWindow window;
+  window.show();
+  QSignalSpy failed(window.rideController(), &RideController::openFailed);
+  window.openFiles({bad});
+  ASSERT_TRUE(failed.wait(30'000));
+  EXPECT_TRUE(failed.first().at(1).toString().startsWith(bad + QStringLiteral(":3:"))) << failed.first().at(1).toString().toStdString();
+  EXPECT_EQ(window.rides()->count(), 0);
+  EXPECT_EQ(window.plotArea()->plotCount(), 0);
+  auto* dialog = window.findChild<QMessageBox*>(QStringLiteral("OpenFailedDialog"));
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_TRUE(dialog->informativeText().contains(QStringLiteral(":3:")));
+}
+
+TEST(MainWindow, CursorUpdatesEveryPlot) {
+  MainWindow window;
+  window.show();
+  ASSERT_NE(openAndWait(window, shortRide()), 0);
+  PlotArea* plots = window.plotArea();
+  plots->setCursorX(30.0);
+  // At 30 s the ride is in its 40 m curve at 50.04 km/h (the generator's kinematics).
+  EXPECT_TRUE(plots->cursorValueText(0, 0).contains(QStringLiteral("13.9"))) << plots->cursorValueText(0, 0).toStdString();
+  QStringList before;
+  for (int p = 0; p < plots->plotCount(); ++p) before << plots->cursorValueText(p, 0);
+  plots->setCursorX(2.0);
+  for (int p = 0; p < plots->plotCount(); ++p) {
+    EXPECT_NE(plots->cursorValueText(p, 0), before[p]) << "plot " << p << " did not follow the cursor";
+  }
+}
+
+TEST(MainWindow, LayoutSurvivesSaveAndLoad) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("layout.json"));
+  MainWindow window;
+  window.show();
+  const int id = openAndWait(window, shortRide());
+  ASSERT_NE(id, 0);
+  PlotArea* plots = window.plotArea();
+  plots->clear();
+  plots->addTrace(0, {id, QStringLiteral("s_ft")});
+  plots->addTrace(0, {id, QStringLiteral("s_rr")});
+  plots->addTrace(1, {id, QStringLiteral("coolant_temp")});
+  plots->setXAxisMode(XAxisMode::Distance);
+  QString error;
+  ASSERT_TRUE(window.saveLayout(path, &error)) << error.toStdString();
+  plots->clear();
+  plots->setXAxisMode(XAxisMode::Time);
+  ASSERT_TRUE(window.loadLayout(path, &error)) << error.toStdString();
+  ASSERT_EQ(plots->plotCount(), 2);
+  EXPECT_EQ(plots->traces(0).size(), 2);
+  EXPECT_EQ(plots->traces(0)[1].channel, QStringLiteral("s_rr"));
+  EXPECT_EQ(plots->traces(1)[0].channel, QStringLiteral("coolant_temp"));
+  EXPECT_EQ(plots->xAxisMode(), XAxisMode::Distance);
+}
+
+TEST(MainWindow, ScreenshotForPeople) {
+  MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  ASSERT_NE(openAndWait(window, shortRide()), 0);
+  window.plotArea()->setCursorX(30.0);
+  window.plotArea()->setSelection(20.0, 40.0);
+  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
+  QDir().mkpath(dir);
+  const QString path = dir + QStringLiteral("/main_window.png");
+  ASSERT_TRUE(window.grab().save(path));
+  EXPECT_GT(QFileInfo(path).size(), 10'000);
+}
