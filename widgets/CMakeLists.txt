@@ -1,6 +1,15 @@
 # The views: Qt Widgets and QCustomPlot on top of the engine's ride model.
 add_library(ridescope_widgets
   ride_collection.cpp
+  value_format.cpp
+  trace_mime.cpp
+  trace_series.cpp
+  trace_legend_item.cpp
+  plot_layout.cpp
+  plot_area.cpp
+  plot_area_input.cpp
+  channel_browser.cpp
+  range_stats_panel.cpp
 )
 add_library(ridescope::widgets ALIAS ridescope_widgets)
 target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

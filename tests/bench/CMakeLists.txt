@@ -3,3 +3,12 @@ find_package(benchmark REQUIRED)
 add_executable(bench_csv bench_csv.cpp)
 target_link_libraries(bench_csv PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_csv)
+
+# Replot of the review window's plots: 3.6 M samples (10 h at 100 Hz) into 1600 × 400.
+if(RIDESCOPE_BUILD_GUI)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_plot bench_plot.cpp)
+  target_link_libraries(bench_plot PRIVATE ridescope::widgets benchmark::benchmark)
+  ridescope_warnings(bench_plot)
+  ridescope_qt_definitions(bench_plot)
+endif()
