@@ -34,7 +34,7 @@ TEST(ChannelBrowser, ShowsRidesGroupsAndChannels) {
   ASSERT_EQ(model.rowCount(), 1);
   const QModelIndex ride = model.index(0, 0);
   EXPECT_EQ(ride.data().toString(), QStringLiteral("ride_a"));
-  // Only the groups that have channels: basicRide has no onboard-free group "Derived".
+  // Only the groups that have channels (basicRide has no derived ones).
   EXPECT_EQ(childTexts(model, ride), (QStringList{QStringLiteral("Onboard"), QStringLiteral("Ground truth"),
                                                   QStringLiteral("Extra")}));
   const QModelIndex onboard = childNamed(model, ride, QStringLiteral("Onboard"));

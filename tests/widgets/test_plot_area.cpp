@@ -97,7 +97,7 @@ TEST_F(PlotAreaTest, CursorUpdatesTheLegendOfEveryPlot) {
   ASSERT_TRUE(area.addTrace(1, {ride_id, QStringLiteral("ramp3")}));
   ASSERT_TRUE(area.addTrace(2, {ride_id, QStringLiteral("v")}));
   QSignalSpy moved(&area, &PlotArea::cursorMoved);
-  area.setCursorX(3.25);  // between samples 325 and 326? no: exactly on 3.25; try off-sample too below
+  area.setCursorX(3.25);  // on a sample
   ASSERT_EQ(moved.count(), 1);
   EXPECT_DOUBLE_EQ(moved.at(0).at(0).toDouble(), 3.25);
   EXPECT_NEAR(test::numberIn(area.legendItem(0, 0)->text()), 2.0 * 3.25, 1e-9);
