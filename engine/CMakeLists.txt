@@ -7,6 +7,10 @@ add_library(ridescope_engine
   src/range_stats.cpp
   src/minmax_pyramid.cpp
   src/analysis.cpp
+  src/road/road_class.cpp
+  src/road/profile_generator.cpp
+  src/road/road_psd.cpp
+  src/road/iri.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

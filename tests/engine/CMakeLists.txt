@@ -2,3 +2,4 @@ ridescope_gtest(test_engine SANITIZE
   SOURCES test_ride.cpp test_resample.cpp test_range_stats.cpp test_minmax_pyramid.cpp
           test_channel_catalog.cpp
   LIBS ridescope::engine)
+add_subdirectory(road)
