@@ -35,6 +35,7 @@ file(GLOB_RECURSE ridescope_tr_sources CONFIGURE_DEPENDS
 qt_add_translations(ridescope
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/ridescope_en.ts ${PROJECT_SOURCE_DIR}/translations/ridescope_de.ts
   SOURCES ${ridescope_tr_sources}
+  LUPDATE_OPTIONS -locations none
   QM_FILES_OUTPUT_VARIABLE ridescope_qm_files)
 set(RIDESCOPE_QM_FILES ${ridescope_qm_files} CACHE INTERNAL "compiled translations")
 qt_add_resources(ridescope "translations" PREFIX "/i18n" BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${ridescope_qm_files})

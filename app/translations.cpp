@@ -9,13 +9,16 @@ namespace ridescope {
 
 bool installTranslations(QCoreApplication& app, const QString& language) {
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
-  if (locale.language() == QLocale::English || locale.language() == QLocale::C) return true;
+  const bool english = locale.language() == QLocale::English || locale.language() == QLocale::C;
   auto* ours = new QTranslator(&app);
-  if (!ours->load(locale, QStringLiteral("ridescope"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+  // English is the source language; its file only carries the plural forms.
+  if (!ours->load(english ? QLocale(QLocale::English) : locale, QStringLiteral("ridescope"), QStringLiteral("_"),
+                  QStringLiteral(":/i18n"))) {
     delete ours;
-    return false;
+    return english;
   }
   QCoreApplication::installTranslator(ours);
+  if (english) return true;
   auto* qt = new QTranslator(&app);
   if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
                QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {

@@ -10,7 +10,7 @@ namespace ridescope {
 
 // Installs the translation for `language` ("de", "en"; empty = the system's locale), with
 // Qt's own strings for that language where Qt ships them. False when no translation of
-// ours exists for it (English needs none and returns true).
+// ours exists for it (English, the source language, is always there).
 bool installTranslations(QCoreApplication& app, const QString& language);
 
 }  // namespace ridescope

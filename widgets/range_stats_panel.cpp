@@ -23,7 +23,7 @@ RangeStatsPanel::RangeStatsPanel(const PlotArea* plots, const RideCollection* ri
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->verticalHeader()->setVisible(false);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setStretchLastSection(false);
   placeholder_->setText(tr("Select a range with Shift+drag"));
   placeholder_->setAlignment(Qt::AlignCenter);
   placeholder_->setEnabled(false);

@@ -15,13 +15,13 @@
 
 namespace {
 
-struct Run {
+struct CommandRun {
   int status = -1;
   QString out;
   QString err;
 };
 
-Run ridescope(const QStringList& args) {
+CommandRun ridescope(const QStringList& args) {
   QProcess p;
   p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), args);
   EXPECT_TRUE(p.waitForFinished(120'000));
@@ -49,7 +49,7 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
 
 TEST(Analyze, WritesTheProfileOfTheRide) {
   QTemporaryDir out;
-  const Run r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
+  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const QJsonObject profile = readJson(out.filePath(QStringLiteral("profile.json")));
   EXPECT_EQ(profile[QStringLiteral("schema")].toString(), QStringLiteral("ridescope.profile/1"));
@@ -94,7 +94,7 @@ TEST(Analyze, SeriesIsTheRideOnTheAnalysisBaseInSIUnits) {
 
 TEST(Analyze, JsonOnStdout) {
   QTemporaryDir out;
-  const Run r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
+  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
   ASSERT_EQ(r.status, 0);
   QJsonParseError error;
   const QJsonObject doc = QJsonDocument::fromJson(r.out.toUtf8(), &error).object();
@@ -107,7 +107,7 @@ TEST(Analyze, BadFileIsExitThreeWithFileAndLineAndWritesNothing) {
   QTemporaryDir dir;
   const QString bad = writeFile(dir, QStringLiteral("bad.csv"), "t,v\n0,1\n0.01,2,3\n");
   const QString out = dir.filePath(QStringLiteral("out"));
-  const Run r = ridescope({QStringLiteral("analyze"), bad, QStringLiteral("--out"), out});
+  const CommandRun r = ridescope({QStringLiteral("analyze"), bad, QStringLiteral("--out"), out});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(bad + QStringLiteral(":3:"))) << r.err.toStdString();
   EXPECT_FALSE(QDir(out).exists());
@@ -115,7 +115,7 @@ TEST(Analyze, BadFileIsExitThreeWithFileAndLineAndWritesNothing) {
 
 TEST(Analyze, MissingFileIsBadInput) {
   QTemporaryDir out;
-  const Run r = ridescope({QStringLiteral("analyze"), QStringLiteral("no-such-ride.csv"), QStringLiteral("--out"), out.path()});
+  const CommandRun r = ridescope({QStringLiteral("analyze"), QStringLiteral("no-such-ride.csv"), QStringLiteral("--out"), out.path()});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(QStringLiteral("no-such-ride.csv")));
 }
@@ -133,7 +133,7 @@ TEST(Usage, ErrorsAreExitTwo) {
                                   QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out"), out.path(),
                                               QStringLiteral("--format"), QStringLiteral("pdf")},
                                   QStringList{QStringLiteral("fleet"), ride, QStringLiteral("--out"), out.path()}}) {
-    const Run r = ridescope(args);
+    const CommandRun r = ridescope(args);
     EXPECT_EQ(r.status, 2) << args.join(QLatin1Char(' ')).toStdString();
     EXPECT_TRUE(r.err.startsWith(QStringLiteral("ridescope: "))) << r.err.toStdString();
   }
@@ -141,13 +141,13 @@ TEST(Usage, ErrorsAreExitTwo) {
 }
 
 TEST(Usage, HelpListsEveryCommandOfTheSpec) {
-  const Run r = ridescope({QStringLiteral("--help")});
+  const CommandRun r = ridescope({QStringLiteral("--help")});
   EXPECT_EQ(r.status, 0);
   for (const char* c : {"analyze", "convert", "plot", "simulate", "validate", "rainflow", "roadgen", "roadclass",
                         "train", "cv", "predict", "fleet", "export"}) {
     EXPECT_TRUE(r.out.contains(QStringLiteral("ridescope %1").arg(QLatin1String(c)))) << c;
   }
-  const Run sub = ridescope({QStringLiteral("analyze"), QStringLiteral("--help")});
+  const CommandRun sub = ridescope({QStringLiteral("analyze"), QStringLiteral("--help")});
   EXPECT_EQ(sub.status, 0);
   EXPECT_TRUE(sub.out.startsWith(QStringLiteral("Usage: ridescope analyze")));
 }
@@ -155,7 +155,7 @@ TEST(Usage, HelpListsEveryCommandOfTheSpec) {
 TEST(Plot, RendersTheStackedPlotsToAPngOfTheGivenSize) {
   QTemporaryDir out;
   const QString png = out.filePath(QStringLiteral("plots.png"));
-  const Run r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,ax+ay,roll"),
+  const CommandRun r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,ax+ay,roll"),
                            QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--png"), png});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   QFile f(png);
@@ -173,7 +173,7 @@ TEST(Plot, RendersTheStackedPlotsToAPngOfTheGivenSize) {
 
 TEST(Plot, UnknownChannelIsBadInput) {
   QTemporaryDir out;
-  const Run r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,warp_factor"),
+  const CommandRun r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,warp_factor"),
                            QStringLiteral("--png"), out.filePath(QStringLiteral("p.png"))});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(QStringLiteral("warp_factor")));

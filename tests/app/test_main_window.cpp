@@ -83,7 +83,9 @@ TEST(MainWindow, CursorUpdatesEveryPlot) {
   EXPECT_TRUE(plots->cursorValueText(0, 0).contains(QStringLiteral("13.9"))) << plots->cursorValueText(0, 0).toStdString();
   QStringList before;
   for (int p = 0; p < plots->plotCount(); ++p) before << plots->cursorValueText(p, 0);
-  plots->setCursorX(2.0);
+  // At 57 s it brakes on the straight: speed, acceleration, roll, travel, torque and brake
+  // pressure all differ from the curve.
+  plots->setCursorX(57.0);
   for (int p = 0; p < plots->plotCount(); ++p) {
     EXPECT_NE(plots->cursorValueText(p, 0), before[p]) << "plot " << p << " did not follow the cursor";
   }
