@@ -12,3 +12,10 @@ if(RIDESCOPE_BUILD_GUI)
   ridescope_warnings(bench_plot)
   ridescope_qt_definitions(bench_plot)
 endif()
+
+# The road-surface engine: 1 km class profile at 1 cm, octave PSD and class of a 1 s
+# window, IRI of 1 km.
+find_package(benchmark REQUIRED)
+add_executable(bench_road bench_road.cpp)
+target_link_libraries(bench_road PRIVATE benchmark::benchmark ridescope::engine)
+ridescope_warnings(bench_road)

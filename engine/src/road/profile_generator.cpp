@@ -14,7 +14,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Sinusoids handled together in the inner loop of sample(): independent recurrences the
 // processor can overlap.
-constexpr std::size_t kGroup = 4;
+constexpr std::size_t kGroup = 8;
 
 }  // namespace
 

@@ -132,29 +132,32 @@ TEST(Iri, SinusoidMatchesSteadyStateClosedForm) {
   }
 }
 
-TEST(Iri, GeneratedClassProfileAgreesWithIriFromPsd) {
-  // IRI ~ 2.21 sqrt(Phi_h0 1e6) m/km for w = 2 (Kropac & Mucka, as in the reference file),
-  // Phi_h0 = G_d(n0) 2 pi n0^2 (reference file's conversion to Omega0 = 1 rad/m).
-  // The relation is an empirical regression over a random process; a 2 km profile's IRI
-  // scatters by a few per cent and the generator's band stops at 2.83 cycles/m, so a
-  // 15 % band is the check. Table 3.1's IRI (lower class boundary) times sqrt 2 is the
-  // same figure, within 5 % of the formula: also checked.
+// IRI ~ 2.21 sqrt(Phi_h0 1e6) m/km for w = 2 (Kropac & Mucka, as in the reference file),
+// Phi_h0 = G_d(n0) 2 pi n0^2 (the reference file's conversion to Omega0 = 1 rad/m).
+// The relation is an empirical regression over a random process; a 2 km profile's IRI
+// scatters by a few per cent and the generator's band stops at 2.83 cycles/m, so a 10 %
+// band is the check (measured ratios 0.97 - 1.00). Table 3.1's IRI (lower class
+// boundary) times sqrt 2 is the same figure, within 5 % of the formula: also checked.
+class IriOfClass : public ::testing::TestWithParam<RoadClass> {};
+
+TEST_P(IriOfClass, AgreesWithIriFromPsd) {
+  const RoadClass c = GetParam();
   const double n0 = 0.1;
-  for (RoadClass c : {RoadClass::B, RoadClass::C, RoadClass::D}) {
-    const double phi = gdN0Mean_m3(c) * 2.0 * std::numbers::pi * n0 * n0;
-    const double formula = 2.21 * std::sqrt(phi * 1e6);
-    EXPECT_NEAR(iriAtClassMean_m_per_km(c) / formula, 1.0, 0.05) << letter(c);
-    double sum = 0.0;
-    const int seeds = 3;
-    for (int s = 0; s < seeds; ++s) {
-      const auto z = generateProfile(c, 2000.0, 0.05, 500 + static_cast<std::uint64_t>(s));
-      const double iri = iri_m_per_km(z, 0.05);
-      EXPECT_NEAR(iri / formula, 1.0, 0.15) << letter(c) << " seed " << s;
-      sum += iri;
-    }
-    RecordProperty(std::string("iri_class_") + letter(c), std::to_string(sum / seeds));
+  const double phi = gdN0Mean_m3(c) * 2.0 * std::numbers::pi * n0 * n0;
+  const double formula = 2.21 * std::sqrt(phi * 1e6);
+  EXPECT_NEAR(iriAtClassMean_m_per_km(c) / formula, 1.0, 0.05);
+  for (std::uint64_t s = 0; s < 3; ++s) {
+    const auto z = generateProfile(c, 2000.0, 0.05, 500 + s + 10 * index(c));
+    const double iri = iri_m_per_km(z, 0.05);
+    EXPECT_NEAR(iri / formula, 1.0, 0.10) << "seed " << s;
+    RecordProperty("iri_over_formula_seed_" + std::to_string(s), std::to_string(iri / formula));
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(PavedAndUnpaved, IriOfClass,
+                         ::testing::Values(RoadClass::A, RoadClass::B, RoadClass::C,
+                                           RoadClass::D, RoadClass::E),
+                         [](const auto& info) { return std::string(1, letter(info.param)); });
 
 // The same IRI by integrating the quarter car in the time domain with RK4 over the
 // piecewise-linear moving-averaged profile, |dy/dt| / v read at the same sample points.

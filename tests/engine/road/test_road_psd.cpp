@@ -97,21 +97,27 @@ TEST(RoadPsd, IdealClassSpectrumReproducesTheClass) {
   }
 }
 
-TEST(RoadPsd, GeneratedProfilesClassifyAsTheirClass) {
-  // 2 km at dx = 0.05 m, several seeds per class
-  for (RoadClass c : kAllRoadClasses) {
-    for (std::uint64_t seed : {1u, 2u, 3u}) {
-      const auto z = generateProfile(c, 2000.0, 0.05, seed * 1000 + index(c));
-      const OctavePsd oct = estimatePsd(z, 0.05);
-      SCOPED_TRACE(std::string("class ") + letter(c) + " seed " + std::to_string(seed));
-      EXPECT_EQ(oct.bands_used, 8u);  // EXP = -6 .. 1 inside 0.011 - 2.83 cycles/m
-      EXPECT_GT(oct.gd_n0_m3, gdN0Mean_m3(c) / 2.0);
-      EXPECT_LT(oct.gd_n0_m3, gdN0Mean_m3(c) * 2.0);
-      EXPECT_EQ(oct.class_by_gd_n0, c);
-      EXPECT_EQ(oct.class_by_octaves, c);
-    }
+// 2 km at dx = 0.05 m, several seeds per class; one test per class.
+class GeneratedProfile : public ::testing::TestWithParam<RoadClass> {};
+
+TEST_P(GeneratedProfile, ClassifiesAsItsClass) {
+  const RoadClass c = GetParam();
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto z = generateProfile(c, 2000.0, 0.05, seed * 1000 + index(c));
+    const OctavePsd oct = estimatePsd(z, 0.05);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_EQ(oct.bands_used, 8u);  // EXP = -6 .. 1 inside 0.011 - 2.83 cycles/m
+    EXPECT_GT(oct.gd_n0_m3, gdN0Mean_m3(c) / 2.0);
+    EXPECT_LT(oct.gd_n0_m3, gdN0Mean_m3(c) * 2.0);
+    EXPECT_EQ(oct.class_by_gd_n0, c);
+    EXPECT_EQ(oct.class_by_octaves, c);
+    RecordProperty("gd_n0_ratio_seed_" + std::to_string(seed),
+                   std::to_string(oct.gd_n0_m3 / gdN0Mean_m3(c)));
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(AllClasses, GeneratedProfile, ::testing::ValuesIn(kAllRoadClasses),
+                         [](const auto& info) { return std::string(1, letter(info.param)); });
 
 TEST(RoadPsd, ShortWindowUsesTheBandsItReaches) {
   // 1 s at 100 Hz and 20 m/s: 100 samples at dx = 0.2 m, zero-padded to 256
