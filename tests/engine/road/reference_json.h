@@ -4,10 +4,18 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "ridescope/engine/road/road_class.h"
+
+namespace ridescope::road {
+// Test names and messages show the class letter.
+inline void PrintTo(RoadClass c, std::ostream* os) { *os << letter(c); }
+}  // namespace ridescope::road
 
 namespace ridescope::road::test {
 

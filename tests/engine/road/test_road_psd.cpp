@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "reference_json.h"
 #include "ridescope/engine/road/profile_generator.h"
 #include "ridescope/engine/road/road_psd.h"
 
