@@ -172,7 +172,7 @@ struct Column {
   Interpolation interpolation = Interpolation::Linear;
   UnitConversion conversion;
   bool converts = false;  // conversion is not the identity
-  std::vector<double> values;
+  SampleVector values;
   std::vector<std::string> labels;  // categories of a Category column
   std::size_t filled = 0;           // cells with a value
 };
@@ -459,8 +459,8 @@ class CsvParser {
     result.ride.metadata.format = "csv";
     // Every channel without gaps shares this one clock (ride.h, TimeBase).
     const auto shared =
-        std::make_shared<const std::vector<double>>(std::move(columns_[time_column_].values));
-    const std::vector<double>& times = *shared;
+        std::make_shared<const SampleVector>(std::move(columns_[time_column_].values));
+    const SampleVector& times = *shared;
     for (Column& column : columns_) {
       if (column.kind == Kind::Time) continue;
       if (column.filled == 0) {
@@ -471,7 +471,7 @@ class CsvParser {
       TimeBase time = shared;
       if (column.filled < rows_) {
         // A sparse channel (GPS between fixes) keeps only the rows where it has a value.
-        auto own = std::make_shared<std::vector<double>>();
+        auto own = std::make_shared<SampleVector>();
         own->reserve(column.filled);
         std::size_t kept = 0;
         for (std::size_t i = 0; i < rows_; ++i) {

@@ -6,7 +6,7 @@
 
 namespace ridescope {
 
-Channel::Channel(std::string name, std::string unit, TimeBase time_s, std::vector<double> values,
+Channel::Channel(std::string name, std::string unit, TimeBase time_s, SampleVector values,
                  ChannelGroup group, Interpolation interpolation)
     : name_(std::move(name)),
       unit_(std::move(unit)),

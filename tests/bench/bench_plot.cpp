@@ -23,8 +23,8 @@ constexpr double kRate_Hz = 100.0;
 
 // A suspension-travel-like signal with some spikes, so the reduction has work to do.
 std::shared_ptr<Ride> longRide() {
-  auto t = std::make_shared<std::vector<double>>(kSamples);
-  std::vector<double> values(kSamples);
+  auto t = std::make_shared<SampleVector>(kSamples);
+  SampleVector values(kSamples);
   for (std::size_t k = 0; k < kSamples; ++k) {
     const double s = static_cast<double>(k) / kRate_Hz;
     (*t)[k] = s;

@@ -7,8 +7,8 @@
 using namespace ridescope;
 
 namespace {
-TimeBase times(std::vector<double> t) { return std::make_shared<const std::vector<double>>(std::move(t)); }
-Channel linear(std::string name, std::vector<double> t, std::vector<double> y) {
+TimeBase times(SampleVector t) { return std::make_shared<const SampleVector>(std::move(t)); }
+Channel linear(std::string name, SampleVector t, SampleVector y) {
   return Channel(std::move(name), "m/s", times(std::move(t)), std::move(y), ChannelGroup::Onboard,
                  Interpolation::Linear);
 }
@@ -24,7 +24,7 @@ TEST(AnalysisTimes, HundredHertzIncludesBothEnds) {
 
 TEST(Resample, InterpolatesLinearlyBetweenNeighbours) {
   // y = 2 t + 1 sampled at 20 Hz, read at 100 Hz: the line itself.
-  std::vector<double> t, y;
+  SampleVector t, y;
   for (int i = 0; i <= 20; ++i) t.push_back(i * 0.05), y.push_back(2.0 * i * 0.05 + 1.0);
   const auto at = analysisTimes(0.0, 1.0, 100.0);
   const auto out = resampleChannel(linear("v", t, y), at);
@@ -33,7 +33,7 @@ TEST(Resample, InterpolatesLinearlyBetweenNeighbours) {
 
 TEST(Resample, LostFrameStaysAGap) {
   // 100 Hz with the sample at 0.05 s lost: nothing is invented between 0.04 and 0.06.
-  std::vector<double> t, y;
+  SampleVector t, y;
   for (int i = 0; i <= 10; ++i) {
     if (i == 5) continue;
     t.push_back(i * 0.01), y.push_back(i);
@@ -70,7 +70,7 @@ TEST(Resample, StepChannelsAreHeldNotBlended) {
 
 TEST(Resample, TenHertzGpsFillsTheHundredHertzBase) {
   // GPS at 10 Hz: its own interval is the typical one, so 100 Hz samples lie between fixes.
-  std::vector<double> t, y;
+  SampleVector t, y;
   for (int i = 0; i <= 10; ++i) t.push_back(0.1 * i), y.push_back(48.0 + 1e-5 * i);
   const auto at = analysisTimes(0.0, 1.0, 100.0);
   const auto out = resampleChannel(linear("lat", t, y), at);

@@ -9,7 +9,7 @@
 using namespace ridescope;
 
 namespace {
-TimeBase times(std::vector<double> t) { return std::make_shared<const std::vector<double>>(std::move(t)); }
+TimeBase times(SampleVector t) { return std::make_shared<const SampleVector>(std::move(t)); }
 }  // namespace
 
 TEST(Channel, RefusesTimeThatDoesNotIncrease) {

@@ -31,7 +31,7 @@ bool hasNaN(const QCPGraph& graph) {
 std::shared_ptr<Ride> spikeRide(std::size_t spike_at) {
   auto ride = std::make_shared<Ride>();
   const TimeBase t = test::timeBase(3'600'000, 0.01);
-  std::vector<double> values(t->size(), 0.0);
+  SampleVector values(t->size(), 0.0);
   values[spike_at] = 100.0;
   ride->addChannel(Channel("az", "m/s²", t, std::move(values), ChannelGroup::Onboard, Interpolation::Linear));
   return ride;
@@ -62,7 +62,7 @@ TEST(PlotDecimation, ASingleSampleSpikeSurvivesTheFullView) {
 TEST(PlotDecimation, AGapStaysAGap) {
   auto ride = std::make_shared<Ride>();
   const TimeBase t = test::timeBase(200'000, 0.01);
-  std::vector<double> values(t->size());
+  SampleVector values(t->size());
   for (std::size_t k = 0; k < values.size(); ++k) values[k] = std::sin(0.001 * static_cast<double>(k));
   for (std::size_t k = 80'000; k < 80'300; ++k) values[k] = std::numeric_limits<double>::quiet_NaN();
   ride->addChannel(Channel("s_ft", "m", t, std::move(values), ChannelGroup::Onboard, Interpolation::Linear));

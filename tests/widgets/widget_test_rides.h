@@ -18,7 +18,7 @@ namespace ridescope::test {
 
 // Samples t_k = k * dt, k = 0 … n-1.
 inline TimeBase timeBase(std::size_t n, double dt) {
-  auto t = std::make_shared<std::vector<double>>(n);
+  auto t = std::make_shared<SampleVector>(n);
   for (std::size_t k = 0; k < n; ++k) (*t)[k] = static_cast<double>(k) * dt;
   return t;
 }
@@ -26,7 +26,7 @@ inline TimeBase timeBase(std::size_t n, double dt) {
 inline Channel channel(const std::string& name, const std::string& unit, const TimeBase& t,
                        const std::function<double(double)>& f, ChannelGroup group = ChannelGroup::Extra,
                        Interpolation interpolation = Interpolation::Linear) {
-  std::vector<double> values(t->size());
+  SampleVector values(t->size());
   for (std::size_t k = 0; k < values.size(); ++k) values[k] = f((*t)[k]);
   return Channel(name, unit, t, std::move(values), group, interpolation);
 }

@@ -7,6 +7,7 @@
 // sample without a value.
 
 #include "ridescope/engine/channel_catalog.h"
+#include "ridescope/engine/sample_vector.h"
 
 #include <cstddef>
 #include <memory>
@@ -20,12 +21,12 @@
 namespace ridescope {
 
 // Many channels of one file share one clock; they share the vector too.
-using TimeBase = std::shared_ptr<const std::vector<double>>;
+using TimeBase = std::shared_ptr<const SampleVector>;
 
 class Channel {
  public:
   // Throws std::invalid_argument when the invariant does not hold.
-  Channel(std::string name, std::string unit, TimeBase time_s, std::vector<double> values,
+  Channel(std::string name, std::string unit, TimeBase time_s, SampleVector values,
           ChannelGroup group, Interpolation interpolation);
 
   const std::string& name() const { return name_; }
@@ -46,7 +47,7 @@ class Channel {
   std::string name_;
   std::string unit_;
   TimeBase time_;
-  std::vector<double> values_;
+  SampleVector values_;
   ChannelGroup group_;
   Interpolation interpolation_;
   std::vector<std::string> categories_;
