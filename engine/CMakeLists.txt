@@ -12,6 +12,8 @@ add_library(ridescope_engine
   src/road/road_psd.cpp
   src/road/iri.cpp
   src/sample_vector.cpp
+  src/vehicle.cpp
+  src/sim/scenario.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
