@@ -7,10 +7,17 @@ add_library(ridescope_importers
   atomic_file.cpp
   profile_json.cpp
   series_csv.cpp
+  csv_table_writer.cpp
+  gpx_writer.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ridescope_importers PUBLIC ridescope::engine Qt6::Core)
+# GeographicLib 2.1 ships a find module, no imported target.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+target_include_directories(ridescope_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(ridescope_importers PRIVATE ${GeographicLib_LIBRARIES})
 ridescope_warnings(ridescope_importers)
 ridescope_sanitize(ridescope_importers)
 ridescope_qt_definitions(ridescope_importers)

@@ -14,6 +14,8 @@
 #include <QDir>
 #include <QFile>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QUrl>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -128,4 +130,46 @@ TEST(MainWindow, ScreenshotForPeople) {
   const QString path = dir + QStringLiteral("/main_window.png");
   ASSERT_TRUE(window.grab().save(path));
   EXPECT_GT(QFileInfo(path).size(), 10'000);
+}
+
+TEST(MainWindow, FilesDroppedOnTheWindowOpen) {
+  MainWindow window;
+  window.show();
+  QSignalSpy opened(window.rideController(), &RideController::rideOpened);
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(shortRide())});
+  const QPoint at = window.rect().center();
+  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&window, &enter);
+  ASSERT_TRUE(enter.isAccepted());
+  QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&window, &drop);
+  ASSERT_TRUE(opened.wait(30'000));
+  EXPECT_EQ(window.rides()->count(), 1);
+}
+
+TEST(RideController, CanceledLoadLeavesNothingOpen) {
+  // A log large enough (≈ 40 MB) that the cancel arrives while it is being parsed.
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("long.csv"));
+  {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    QByteArray text = "t,v,ax,ay,az,s_ft,s_rr\n";
+    for (int k = 0; k < 800'000; ++k) {
+      text += QByteArray::number(k * 0.01, 'f', 2) + ",12.345678,0.123456,-0.654321,9.81234,0.0312345,0.0254321\n";
+    }
+    f.write(text);
+  }
+  RideCollection rides;
+  RideController controller(&rides);
+  QSignalSpy canceled(&controller, &RideController::openCanceled);
+  QSignalSpy opened(&controller, &RideController::rideOpened);
+  QSignalSpy idle(&controller, &RideController::idle);
+  controller.open(path);
+  controller.cancelAll();
+  ASSERT_TRUE(idle.wait(30'000));
+  EXPECT_EQ(canceled.count(), 1);
+  EXPECT_EQ(opened.count(), 0);
+  EXPECT_EQ(rides.count(), 0);
 }

@@ -5,3 +5,6 @@ ridescope_gtest(test_csv_importer SANITIZE
 ridescope_gtest(test_ride_loader SANITIZE
   SOURCES test_ride_loader.cpp
   LIBS ridescope::importers)
+ridescope_gtest(test_writers SANITIZE
+  SOURCES test_gpx_writer.cpp
+  LIBS ridescope::importers)
