@@ -14,6 +14,7 @@ add_library(ridescope_engine
   src/sample_vector.cpp
   src/vehicle.cpp
   src/sim/scenario.cpp
+  src/sim/sensors.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
