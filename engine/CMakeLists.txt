@@ -14,6 +14,9 @@ add_library(ridescope_engine
   src/sample_vector.cpp
   src/vehicle.cpp
   src/sim/scenario.cpp
+  src/sim/route.cpp
+  src/sim/road_surface.cpp
+  src/sim/rider.cpp
   src/sim/sensors.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)

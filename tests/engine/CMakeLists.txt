@@ -3,3 +3,4 @@ ridescope_gtest(test_engine SANITIZE
           test_channel_catalog.cpp
   LIBS ridescope::engine)
 add_subdirectory(road)
+add_subdirectory(sim)

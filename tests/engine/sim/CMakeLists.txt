@@ -1,0 +1,1 @@
+ridescope_gtest(test_sim_route SANITIZE SOURCES test_route.cpp test_road_surface.cpp test_rider.cpp LIBS ridescope::engine)
