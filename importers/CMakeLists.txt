@@ -7,6 +7,8 @@ add_library(ridescope_importers
   atomic_file.cpp
   profile_json.cpp
   series_csv.cpp
+  vehicle_file.cpp
+  scenario_file.cpp
   csv_table_writer.cpp
   gpx_writer.cpp
 )
@@ -21,3 +23,5 @@ target_link_libraries(ridescope_importers PRIVATE ${GeographicLib_LIBRARIES})
 ridescope_warnings(ridescope_importers)
 ridescope_sanitize(ridescope_importers)
 ridescope_qt_definitions(ridescope_importers)
+# Where vehicle presets are found when the application is not installed (vehicle_file.cpp).
+target_compile_definitions(ridescope_importers PRIVATE RIDESCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

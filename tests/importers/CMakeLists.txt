@@ -8,3 +8,7 @@ ridescope_gtest(test_ride_loader SANITIZE
 ridescope_gtest(test_writers SANITIZE
   SOURCES test_gpx_writer.cpp
   LIBS ridescope::importers)
+# Vehicle files (vehicle.md), scenario files and road profiles (scenario.md).
+ridescope_gtest(test_sim_files SANITIZE
+  SOURCES test_vehicle_file.cpp test_scenario_file.cpp
+  LIBS ridescope::importers)
