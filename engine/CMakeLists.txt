@@ -17,6 +17,7 @@ add_library(ridescope_engine
   src/sim/route.cpp
   src/sim/road_surface.cpp
   src/sim/rider.cpp
+  src/model/linear_inplane.cpp
   src/sim/sensors.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)

@@ -3,4 +3,5 @@ ridescope_gtest(test_engine SANITIZE
           test_channel_catalog.cpp
   LIBS ridescope::engine)
 add_subdirectory(road)
+add_subdirectory(model)
 add_subdirectory(sim)
