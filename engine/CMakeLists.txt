@@ -18,6 +18,7 @@ add_library(ridescope_engine
   src/sim/road_surface.cpp
   src/sim/rider.cpp
   src/model/linear_inplane.cpp
+  src/sim/motorcycle.cpp
   src/sim/sensors.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
