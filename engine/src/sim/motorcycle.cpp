@@ -165,7 +165,7 @@ void Motorcycle::setLoad(double load_kg) {
   if (!(load_kg >= 0.0)) throw std::invalid_argument("Motorcycle::setLoad: the load must be ≥ 0 kg");
   load_kg_ = load_kg;
   m_total_ = veh_.vehicleMass_kg() + load_kg;
-  m_sprung_ = veh_.sprung_mass_kg + load_kg;
+  m_sprung_ = veh_.unladenSprungMass_kg() + load_kg;
 }
 
 double Motorcycle::equivalentMass_kg(int gear) const {
@@ -202,6 +202,11 @@ Motorcycle::StepContext Motorcycle::context(const Inputs& in, double omega_rr) c
   }
   c.brake_ft_Nm = veh_.brake_coefficient_front_Nm_per_Pa * std::max(in.brake_pressure_ft_Pa, 0.0);  // eq. 2.48
   c.brake_rr_Nm = veh_.brake_coefficient_rear_Nm_per_Pa * std::max(in.brake_pressure_rr_Pa, 0.0);  // eq. 2.49
+  // The smoothing of the brake moment near ω = 0 is a stiffness T_b / (ω_s I); widen ω_s
+  // so that it stays below kMaxSpinStiffness (RK4 stability, see SimExtras).
+  c.spin_scale_ft = std::max(ex_.spin_smoothing_radps,
+                             c.brake_ft_Nm / (veh_.wheel_inertia_front_kgm2 * SimExtras::kMaxSpinStiffness));
+  c.spin_scale_rr = std::max(ex_.spin_smoothing_radps, c.brake_rr_Nm / (c.inertia_rr_kgm2 * SimExtras::kMaxSpinStiffness));
   return c;
 }
 
@@ -262,8 +267,8 @@ void Motorcycle::derivative(const Vec& y, const StepContext& c, const Road& road
     dy[1] = (Fx_ft + Fx_rr - veh_.drag_coefficient_kg_per_m * v * std::abs(v)) / m_total_ - c.g_sin;
     // Wheel spin (eq. 2.12, 2.48–2.49, 2.55): brake and rolling-resistance moments (eq. 2.46–
     // 2.47 as moments f_r F_z r) oppose the rotation.
-    const double ws = ex_.spin_smoothing_radps;
-    const double dir_ft = wft / std::sqrt(wft * wft + ws * ws), dir_rr = wrr / std::sqrt(wrr * wrr + ws * ws);
+    const double wsf = c.spin_scale_ft, wsr = c.spin_scale_rr;
+    const double dir_ft = wft / std::sqrt(wft * wft + wsf * wsf), dir_rr = wrr / std::sqrt(wrr * wrr + wsr * wsr);
     const double fr = veh_.rolling_resistance;
     dy[10] = (-Fx_ft * rf - (c.brake_ft_Nm + fr * Fz_ft * rf) * dir_ft) / veh_.wheel_inertia_front_kgm2;
     dy[11] = (c.drive_torque_Nm - Fx_rr * rr - (c.brake_rr_Nm + fr * Fz_rr * rr) * dir_rr) / c.inertia_rr_kgm2;

@@ -407,6 +407,27 @@ TEST(LongitudinalController, TracksDemandedAccelerationShiftsAndStops) {
   EXPECT_DOUBLE_EQ(ctrl.maxTorque_Nm(10000.0), 0.0);
 }
 
+// Regression: a hard stop must not excite the wheel-spin mode when the wheels come to rest.
+TEST(Motorcycle, EmergencyStopComesToRestWithoutOscillation) {
+  Motorcycle bike(vehicle(), kRider);
+  bike.setSpeed(10.0);
+  Motorcycle::Inputs in;
+  bike.settle(in);
+  // ≈ 9 m/s² of brake force, 70/30, far beyond what the smoothing alone could carry.
+  const double F = 9.0 * bike.totalMass_kg();
+  in.brake_pressure_ft_Pa = 0.7 * F * 0.31 / 1.5e-3;
+  in.brake_pressure_rr_Pa = 0.3 * F * 0.33 / 4e-4;
+  double worst_spin = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    bike.step(kDt, in);
+    worst_spin = std::max({worst_spin, std::abs(bike.state().omega_ft_radps), std::abs(bike.state().omega_rr_radps)});
+    ASSERT_TRUE(std::isfinite(bike.state().v_mps));
+    EXPECT_GE(bike.state().omega_ft_radps, -0.5);
+  }
+  EXPECT_TRUE(bike.state().at_rest);
+  EXPECT_LT(worst_spin, 10.0 / 0.31 + 1.0);
+}
+
 TEST(Motorcycle, StepCost) {
   Motorcycle bike(vehicle(), kRider);
   bike.setSpeed(20.0);

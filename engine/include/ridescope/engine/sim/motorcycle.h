@@ -142,6 +142,7 @@ class Motorcycle {
     double drive_torque_Nm = 0.0;   // at the rear wheel
     double inertia_rr_kgm2 = 0.0;   // rear wheel plus the driveline coupled to it
     double brake_ft_Nm = 0.0, brake_rr_Nm = 0.0;
+    double spin_scale_ft = 1.0, spin_scale_rr = 1.0;  // ω_s of the brake smoothing, rad/s
     bool hold = false;          // standstill clamp active
     bool clutch_slipping = false;
     double engine_rpm = 0.0;

@@ -105,9 +105,11 @@ struct SimExtras {
 
   // Brakes and rolling resistance are moments that oppose the wheel's rotation, smoothed
   // near ω = 0 by ω / √(ω² + ω_s²) (ω_s below), so a wheel can come to rest without
-  // chattering. A vehicle below standstill_speed_mps whose brakes can hold it is clamped at
+  // chattering. For hard braking ω_s is widened to T_b / (I kMaxSpinStiffness), which keeps
+  // the smoothing's stiffness inside the RK4 stability limit together with the slip mode. A vehicle below standstill_speed_mps whose brakes can hold it is clamped at
   // rest until they no longer can.
   double spin_smoothing_radps = 0.5;   // ω_s
+  static constexpr double kMaxSpinStiffness = 1000.0;  // 1/s
   double standstill_speed_mps = 0.1;
 
   // Driveline (eq. 2.9–2.14, rigid, losses in µ_eff). The clutch slips while the
