@@ -20,6 +20,7 @@ add_library(ridescope_engine
   src/model/linear_inplane.cpp
   src/sim/motorcycle.cpp
   src/sim/sensors.cpp
+  src/sim/simulation.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

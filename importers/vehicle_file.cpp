@@ -70,6 +70,7 @@ constexpr NumberKey kNumberKeys[] = {
 };
 
 constexpr const char* kGearRatiosKey = "gear_ratios";
+constexpr const char* kUnladenKey = "unladen_sprung_mass_kg";
 constexpr const char* kNameKey = "name";
 constexpr const char* kTuningKey = "tuning";
 constexpr const char* kPresetSuffix = ".json";
@@ -141,6 +142,13 @@ VehicleParameters parseVehicleJson(std::string_view json_text, const std::string
     if (value.isUndefined()) refuse(source_name, k.key, "missing");
     if (!value.isDouble()) refuse(source_name, k.key, "expected a number");
     vehicle.*k.member = value.toDouble();
+  }
+
+  // Optional: the sprung mass without the rider that Table 3.2's m_s includes.
+  const QJsonValue unladen = root.value(qs(kUnladenKey));
+  if (!unladen.isUndefined()) {
+    if (!unladen.isDouble()) refuse(source_name, kUnladenKey, "expected a number");
+    vehicle.unladen_sprung_mass_kg = unladen.toDouble();
   }
 
   const QJsonValue gears = root.value(qs(kGearRatiosKey));

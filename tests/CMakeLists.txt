@@ -3,6 +3,9 @@ include(RidescopeTests)
 
 add_subdirectory(engine)
 add_subdirectory(importers)
+if(NOT RIDESCOPE_SANITIZE)  # the whole simulator in a Debug build with sanitizers is slow
+  add_subdirectory(simulation)
+endif()
 if(RIDESCOPE_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app)

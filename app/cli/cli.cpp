@@ -35,7 +35,12 @@ std::vector<Command> makeCommands() {
        "entry, several channels in one plot joined with '+'.",
        {names({"--channels", "--x", "--size", "--png", "--svg"}), {}},
        plotCommand},
-      {"simulate", "ridescope simulate SCENARIO.json --out DIR", "", {}, {}},
+      {"simulate", "ridescope simulate SCENARIO.json --out DIR",
+       "Rides a virtual test ride (scenario.md) on the simulated motorcycle and writes\n"
+       "DIR/ride.csv (the onboard channels), DIR/ride.gpx (the GPS track) and DIR/truth.csv\n"
+       "(the ground truth). The same scenario gives the same files, byte for byte.",
+       {names({"--out"}), {}},
+       simulateCommand},
       {"validate", "ridescope validate [loads|road|impacts|all] --out DIR", "", {}, {}},
       {"rainflow", "ridescope rainflow FILE --column NAME [--bins N]", "", {}, {}},
       {"roadgen", "ridescope roadgen --class A..H --length M [--dx M] [--seed N] --out FILE", "", {}, {}},

@@ -51,6 +51,9 @@ std::optional<ParameterFault> checkVehicle(const VehicleParameters& v) {
   for (const auto& [key, value] : non_negative) {
     if (!(value >= 0.0) || !std::isfinite(value)) return ParameterFault{key, "must be zero or positive"};
   }
+  if (!(v.unladen_sprung_mass_kg >= 0.0 && v.unladen_sprung_mass_kg <= v.sprung_mass_kg)) {
+    return ParameterFault{"unladen_sprung_mass_kg", "must lie between 0 and sprung_mass_kg"};
+  }
   if (!(v.cog_to_rear_axle_m > 0.0 && v.cog_to_rear_axle_m < v.wheelbase_m)) {
     return ParameterFault{"cog_to_rear_axle_m", "must lie between the axles (0 < b < wheelbase_m)"};
   }

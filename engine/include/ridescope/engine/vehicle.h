@@ -13,7 +13,12 @@ namespace ridescope {
 struct VehicleParameters {
   std::string name;
   // In-plane model, Table 3.2 (reduced at the wheel, eq. 4.6).
-  double sprung_mass_kg = 0.0;          // m_s (vehicle without rider and load)
+  // m_s of Table 3.2. The thesis' sprung mass "comprises the frame, the engine, the
+  // chassis, and the rider" (section 3.5.3): the linear road model uses it as it is.
+  double sprung_mass_kg = 0.0;
+  // The sprung mass without rider and load (optional key; 0: the file gives none and
+  // sprung_mass_kg is taken as unladen). The simulator adds the scenario's load to it.
+  double unladen_sprung_mass_kg = 0.0;
   double unsprung_mass_front_kg = 0.0;  // m_ft
   double unsprung_mass_rear_kg = 0.0;   // m_rr
   double pitch_inertia_kgm2 = 0.0;      // J_s
@@ -48,8 +53,9 @@ struct VehicleParameters {
   double crossover_frequency_hz = 0.0;  // f_c, section 2.2
   double initial_mass_kg = 0.0;         // m_0, start value of the mass estimator
 
-  // Total mass of the vehicle alone (sprung and unsprung).
-  double vehicleMass_kg() const { return sprung_mass_kg + unsprung_mass_front_kg + unsprung_mass_rear_kg; }
+  double unladenSprungMass_kg() const { return unladen_sprung_mass_kg > 0.0 ? unladen_sprung_mass_kg : sprung_mass_kg; }
+  // Mass of the vehicle alone, without rider and load (sprung and unsprung).
+  double vehicleMass_kg() const { return unladenSprungMass_kg() + unsprung_mass_front_kg + unsprung_mass_rear_kg; }
   // Gear ratio i_t of `gear` (1-based); nullopt in neutral or beyond the last gear.
   std::optional<double> gearRatio(int gear) const;
 };
