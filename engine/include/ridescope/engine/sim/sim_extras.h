@@ -125,9 +125,9 @@ struct SimExtras {
   // anti-dive or anti-squat geometry).
   bool load_transfer_pitch = true;
 
-  // Every non-linearity off: linear springs without preload knees or stops inside the
-  // travel, symmetric linear dampers, no enveloping. Lift-off stays on (it only acts when
-  // the tyre leaves the road).
+  // The non-linearities inside the travel off: linear springs (preload kept, no rising
+  // rate, no bump rubber), symmetric dampers without blow-off, no enveloping. Top-out and
+  // lift-off stay (they act only at full extension and when the tyre leaves the road).
   static SimExtras linear();
 };
 
