@@ -25,12 +25,13 @@ cmake --preset default
 cmake --build --preset default -j "$jobs"
 
 if [ "$mode" = run ]; then
-  sample=tests/data/rides/short_ride.csv
+  # Without a file the application opens the bundled sample ride.
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-    exec build/default/app/ridescope "$sample"
+    exec build/default/app/ridescope
   fi
-  echo "No display: analysing $sample headless into out/sample"
-  build/default/app/ridescope analyze "$sample" --out out/sample
+  echo "No display: simulating the sample ride and analysing it headless into out/sample"
+  build/default/app/ridescope simulate resources/scenarios/sample_ride.json --out out/sample
+  build/default/app/ridescope analyze out/sample/ride.csv --out out/sample
   exec cat out/sample/profile.json
 fi
 
