@@ -43,3 +43,6 @@ endif()
 if(RIDESCOPE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# The bundled files, installed beside the executable (importers/resources.h).
+install(DIRECTORY resources/vehicles resources/scenarios DESTINATION share/ridescope)

@@ -4,6 +4,7 @@ add_library(ridescope_app STATIC
   app_info.cpp
   task.cpp
   load_ride_task.cpp
+  simulate_task.cpp
   ride_controller.cpp
   settings.cpp
   translations.cpp

@@ -6,9 +6,11 @@
 namespace ridescope {
 
 PlotLayout defaultLayout(const Ride& ride) {
-  // Speed; accelerations; banking; suspension; engine; brakes (channels.md).
+  // Speed; accelerations; banking; suspension; engine; brakes (channels.md); and of a
+  // simulated ride the true vertical wheel forces.
   const std::initializer_list<std::initializer_list<const char*>> groups{
-      {"v", "true_mass"}, {"ax", "ay", "az"}, {"roll"}, {"s_ft", "s_rr"}, {"Te", "gear"}, {"p_ft", "p_rr"}};
+      {"v"}, {"ax", "ay", "az"}, {"roll"}, {"s_ft", "s_rr"}, {"Te", "gear"}, {"p_ft", "p_rr"},
+      {"true_Fz_ft", "true_Fz_rr"}};
   PlotLayout layout;
   for (const auto& group : groups) {
     QStringList plot;

@@ -3,6 +3,7 @@
 #include "app/app_info.h"
 #include "app/cli/cli.h"
 #include "app/main_window.h"
+#include "app/ride_controller.h"
 #include "app/settings.h"
 #include "app/translations.h"
 
@@ -66,6 +67,11 @@ int main(int argc, char** argv) {
   window.show();
   QStringList files = QCoreApplication::arguments();
   files.removeFirst();
-  window.openFiles(files);
+  // Without a file, a first look at the product: the bundled sample ride.
+  if (files.isEmpty()) {
+    window.rideController()->openSampleRide();
+  } else {
+    window.openFiles(files);
+  }
   return app.exec();
 }

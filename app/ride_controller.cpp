@@ -2,6 +2,9 @@
 
 #include "app/load_ride_task.h"
 #include "app/settings.h"
+#include "app/simulate_task.h"
+#include "importers/resources.h"
+#include "importers/scenario_file.h"
 
 #include <QFileInfo>
 
@@ -11,15 +14,21 @@ RideController::RideController(RideCollection* rides, QObject* parent) : QObject
 
 void RideController::open(const QString& path) {
   auto* task = new LoadRideTask(path);
-  tasks_.append(task);
-  progress_.insert(task, 0.0);
-  connect(task, &Task::progressChanged, this, [this, task](double f) {
-    progress_[task] = f;
-    updateProgress();
-  });
-  connect(task, &Task::finished, this, [this, task](bool ok, const QString& error) { finish(task, ok, error); });
-  Q_EMIT loadStarted(path);
-  task->start();
+  run(task, path, [task] { return task->ride(); });
+}
+
+void RideController::simulate(const sim::Scenario& scenario, const QString& scenario_dir) {
+  auto* task = new SimulateTask(scenario, scenario_dir);
+  run(task, QString::fromStdString(scenario.name), [task] { return task->ride(); });
+}
+
+void RideController::openSampleRide() {
+  const QString path = QString::fromStdString(sampleScenarioPath());
+  try {
+    simulate(loadScenario(path.toStdString()), QFileInfo(path).absolutePath());
+  } catch (const ImportError& e) {
+    Q_EMIT openFailed(path, QString::fromStdString(e.what()));
+  }
 }
 
 void RideController::cancelAll() {
@@ -28,21 +37,31 @@ void RideController::cancelAll() {
   }
 }
 
-void RideController::finish(LoadRideTask* task, bool ok, const QString& error) {
-  tasks_.removeAll(task);
-  progress_.remove(task);
-  const QString path = task->path();
-  if (ok) {
-    const int id = rides_->add(task->ride(), QFileInfo(path).fileName());
-    Settings::addRecentFile(QFileInfo(path).absoluteFilePath());
-    Q_EMIT rideOpened(id, path);
-  } else if (task->isCanceled()) {
-    Q_EMIT openCanceled(path);
-  } else {
-    Q_EMIT openFailed(path, error);
-  }
-  updateProgress();
-  if (tasks_.isEmpty()) Q_EMIT idle();
+void RideController::run(Task* task, const QString& path, std::function<std::shared_ptr<const Ride>()> take) {
+  tasks_.append(task);
+  progress_.insert(task, 0.0);
+  connect(task, &Task::progressChanged, this, [this, task](double f) {
+    progress_[task] = f;
+    updateProgress();
+  });
+  connect(task, &Task::finished, this, [this, task, path, take](bool ok, const QString& error) {
+    tasks_.removeAll(task);
+    progress_.remove(task);
+    if (ok) {
+      const bool file = QFileInfo::exists(path);
+      const int id = rides_->add(take(), file ? QFileInfo(path).fileName() : path);
+      if (file) Settings::addRecentFile(QFileInfo(path).absoluteFilePath());
+      Q_EMIT rideOpened(id, path);
+    } else if (task->isCanceled()) {
+      Q_EMIT openCanceled(path);
+    } else {
+      Q_EMIT openFailed(path, error);
+    }
+    updateProgress();
+    if (tasks_.isEmpty()) Q_EMIT idle();
+  });
+  Q_EMIT loadStarted(path);
+  task->start();
 }
 
 void RideController::updateProgress() {

@@ -3,6 +3,7 @@
 // a loaded ride goes into the collection whole, a bad file is reported and nothing of it
 // stays open.
 
+#include "ridescope/engine/sim/scenario.h"
 #include "widgets/ride_collection.h"
 
 #include <QHash>
@@ -11,9 +12,13 @@
 #include <QPointer>
 #include <QStringList>
 
+#include <functional>
+#include <memory>
+
 namespace ridescope {
 
 class LoadRideTask;
+class Task;
 
 class RideController : public QObject {
   Q_OBJECT
@@ -21,6 +26,10 @@ class RideController : public QObject {
   explicit RideController(RideCollection* rides, QObject* parent = nullptr);
 
   void open(const QString& path);
+  // Simulates a virtual ride in a worker thread and opens it (as `name`).
+  void simulate(const sim::Scenario& scenario, const QString& scenario_dir);
+  // The bundled sample ride (importers/resources.h), simulated from its scenario.
+  void openSampleRide();
   void cancelAll();
   int running() const { return static_cast<int>(tasks_.size()); }
   RideCollection* rides() const { return rides_; }
@@ -34,12 +43,13 @@ class RideController : public QObject {
   void idle();  // no load running any more
 
  private:
-  void finish(LoadRideTask* task, bool ok, const QString& error);
+  // Runs `task`; `take` hands its ride over (nullptr: none) when it finishes well.
+  void run(Task* task, const QString& path, std::function<std::shared_ptr<const Ride>()> take);
   void updateProgress();
 
   RideCollection* rides_;
-  QList<QPointer<LoadRideTask>> tasks_;
-  QHash<const LoadRideTask*, double> progress_;
+  QList<QPointer<Task>> tasks_;
+  QHash<const Task*, double> progress_;
 };
 
 }  // namespace ridescope

@@ -12,6 +12,7 @@ add_library(ridescope_importers
   csv_table_writer.cpp
   gpx_writer.cpp
   simulation_files.cpp
+  resources.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,7 +1,8 @@
 #include "importers/vehicle_file.h"
 
+#include "importers/resources.h"
+
 #include <QByteArray>
-#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -15,8 +16,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
-#include <filesystem>
-#include <system_error>
 
 #ifndef RIDESCOPE_RESOURCE_DIR
 #error "RIDESCOPE_RESOURCE_DIR must name the source tree's resources folder"
@@ -101,15 +100,6 @@ QJsonObject parseObject(std::string_view text, const std::string& source) {
 
 std::string baseName(const std::string& path) {
   return QFileInfo(QFile::decodeName(QByteArray::fromStdString(path))).completeBaseName().toStdString();
-}
-
-// The folder of the running executable, empty when it cannot be told.
-QString executableDir() {
-  if (QCoreApplication::instance() != nullptr) return QCoreApplication::applicationDirPath();
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error) return {};
-  return QFile::decodeName(QByteArray::fromStdString(exe.parent_path().string()));
 }
 
 VehicleParameters readFile(const std::string& path) {
@@ -197,12 +187,7 @@ std::string vehiclePresetDirectory() {
   const QByteArray from_environment = qgetenv("RIDESCOPE_VEHICLES");
   if (!from_environment.isEmpty()) return from_environment.toStdString();
 
-  const QString exe_dir = executableDir();
-  if (!exe_dir.isEmpty()) {
-    const QString installed = QDir::cleanPath(exe_dir + QStringLiteral("/../share/ridescope/vehicles"));
-    if (QFileInfo(installed).isDir()) return QFile::encodeName(installed).toStdString();
-  }
-  return std::string(RIDESCOPE_RESOURCE_DIR) + "/vehicles";
+  return resourceDirectory("vehicles");
 }
 
 std::vector<std::string> vehiclePresets() {

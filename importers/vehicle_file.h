@@ -34,9 +34,7 @@ bool isVehicleFilePath(const std::string& name_or_path);
 VehicleParameters loadVehicle(const std::string& name_or_path);
 
 // Where presets are looked up: the environment variable RIDESCOPE_VEHICLES when set and
-// not empty; else `<folder of the running executable>/../share/ridescope/vehicles` when
-// that folder exists (an installed application); else the source tree's
-// `resources/vehicles`.
+// not empty; else resourceDirectory("vehicles") (resources.h).
 std::string vehiclePresetDirectory();
 
 // The names of the presets in vehiclePresetDirectory() (base names of its .json files),

@@ -7,6 +7,7 @@
 #include "app/settings.h"
 #include "widgets/channel_browser.h"
 #include "widgets/plot_area.h"
+#include "widgets/qcustomplot_include.h"
 #include "widgets/ride_collection.h"
 
 #include <gtest/gtest.h>
@@ -172,4 +173,30 @@ TEST(RideController, CanceledLoadLeavesNothingOpen) {
   EXPECT_EQ(canceled.count(), 1);
   EXPECT_EQ(opened.count(), 0);
   EXPECT_EQ(rides.count(), 0);
+}
+
+TEST(MainWindow, SampleRideOpensWithItsTruth) {
+  MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  QSignalSpy opened(window.rideController(), &RideController::rideOpened);
+  window.rideController()->openSampleRide();
+  ASSERT_TRUE(opened.wait(60'000));
+  const OpenRide* ride = window.rides()->find(opened.first().at(0).toInt());
+  ASSERT_NE(ride, nullptr);
+  // Onboard signals, GPS and the ground truth, the truth in its own group and dashed.
+  for (const char* name : {"v", "ax", "s_ft", "lat", "lon", "true_mass", "true_event", "true_Fz_ft"}) {
+    EXPECT_TRUE(ride->ride->has(name)) << name;
+  }
+  EXPECT_EQ(ride->ride->find("true_slope")->group(), ChannelGroup::Truth);
+  PlotArea* plots = window.plotArea();
+  ASSERT_GT(plots->plotCount(), 0);
+  // The default layout ends with the true wheel forces, drawn dashed.
+  const int last = plots->plotCount() - 1;
+  ASSERT_EQ(plots->traces(last).value(0).channel, QStringLiteral("true_Fz_ft"));
+  EXPECT_NE(plots->graph(last, 0)->pen().style(), Qt::SolidLine);
+  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
+  QDir().mkpath(dir);
+  QTest::qWait(200);  // let the queued replot paint
+  ASSERT_TRUE(window.grab().save(dir + QStringLiteral("/sample_ride.png")));
 }

@@ -19,3 +19,8 @@ find_package(benchmark REQUIRED)
 add_executable(bench_road bench_road.cpp)
 target_link_libraries(bench_road PRIVATE benchmark::benchmark ridescope::engine)
 ridescope_warnings(bench_road)
+
+# The ride simulator: one hour of riding.
+add_executable(bench_simulate bench_simulate.cpp)
+target_link_libraries(bench_simulate PRIVATE ridescope::importers benchmark::benchmark)
+ridescope_warnings(bench_simulate)

@@ -149,8 +149,10 @@ SimulationResult simulate(const Scenario& scenario, const VehicleParameters& veh
     in.brake_pressure_ft_Pa = c.brake_pressure_ft_Pa;
     in.brake_pressure_rr_Pa = c.brake_pressure_rr_Pa;
     in.slope_rad = route.slope_rad(s);
-    in.road_ft_m = surface.elevation_m(s);
-    in.road_rr_m = surface.elevation_m(std::max(0.0, s - p));
+    // The tyre's envelope wants the road ahead of each contact point (motorcycle.h).
+    const double ahead = bike.roadLookahead_m();
+    in.road_ft_m = surface.elevation_m(std::min(s + ahead, route.length_m()));
+    in.road_rr_m = surface.elevation_m(std::clamp(s - p + ahead, 0.0, route.length_m()));
     in.roll_rad = roll;
     in.roll_rate_radps = roll_rate;
     return in;
