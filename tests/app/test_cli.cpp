@@ -179,3 +179,47 @@ TEST(Plot, UnknownChannelIsBadInput) {
   EXPECT_TRUE(r.err.contains(QStringLiteral("warp_factor")));
   EXPECT_FALSE(QFile::exists(out.filePath(QStringLiteral("p.png"))));
 }
+
+TEST(Simulate, WritesTheRideTheTruthAndTheTrack) {
+  QTemporaryDir dir;
+  const QString scenario = writeFile(dir, QStringLiteral("s.json"), R"({"name": "short", "seed": 2,
+    "segments": [{"length_m": 200, "road_class": "B", "speed_kmh": 40}]})");
+  const QString out = dir.filePath(QStringLiteral("out"));
+  const CommandRun r = ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out, QStringLiteral("--json")});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  const QJsonObject doc = QJsonDocument::fromJson(r.out.toUtf8()).object();
+  EXPECT_GT(doc[QStringLiteral("duration_s")].toDouble(), 200.0 / (40 / 3.6));
+  for (const char* f : {"ride.csv", "truth.csv", "ride.gpx"}) EXPECT_TRUE(QFile::exists(QDir(out).filePath(QLatin1String(f)))) << f;
+  // The simulated log reads back as a ride and analyses like any other.
+  const CommandRun a = ridescope({QStringLiteral("analyze"), QDir(out).filePath(QStringLiteral("ride.csv")),
+                                  QStringLiteral("--out"), out, QStringLiteral("--json")});
+  ASSERT_EQ(a.status, 0) << a.err.toStdString();
+  const double distance = QJsonDocument::fromJson(a.out.toUtf8()).object()[QStringLiteral("profile")][QStringLiteral("ride")]
+                              [QStringLiteral("distance_m")].toDouble();
+  EXPECT_NEAR(distance, 200.0, 5.0);  // the ABS speed integrated: the route's length
+}
+
+TEST(Simulate, BadScenariosAreExitThreeWithTheKey) {
+  QTemporaryDir dir;
+  const struct {
+    const char* json;
+    const char* key;
+  } cases[] = {
+      {R"({"segments": [{"length_m": 200, "road_class": "Z", "speed_kmh": 40}]})", "segments[0].road_class"},
+      {R"({"name": "no route"})", "segments"},
+      {R"({"segments": [{"length_m": 200, "road_class": "A", "speed_kmh": 40,
+         "curves": [{"at_m": 50, "radius_m": 0.5, "angle_deg": 90, "direction": "left", "clothoid_m": 0.2}]}]})",
+       "segments[0].curves[0].radius_m"},
+      {R"({"segments": [{"length_m": 200, "road_class": "A", "speed_kmh": 40, "slope_pct": 95}]})",
+       "segments[0].slope_pct"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const QString scenario = writeFile(dir, QStringLiteral("bad%1.json").arg(i++), c.json);
+    const QString out = dir.filePath(QStringLiteral("out%1").arg(i));
+    const CommandRun r = ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out});
+    EXPECT_EQ(r.status, 3) << c.key << ": " << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("'%1'").arg(QLatin1String(c.key)))) << r.err.toStdString();
+    EXPECT_FALSE(QDir(out).exists()) << c.key;
+  }
+}
