@@ -10,10 +10,11 @@ add_library(ridescope_widgets
   plot_area_input.cpp
   channel_browser.cpp
   range_stats_panel.cpp
+  scenario_editor.cpp
 )
 add_library(ridescope::widgets ALIAS ridescope_widgets)
 target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ridescope_widgets PUBLIC ridescope::engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+target_link_libraries(ridescope_widgets PUBLIC ridescope::engine ridescope::importers Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                                QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(ridescope_widgets PROPERTIES AUTOMOC ON)
 ridescope_warnings(ridescope_widgets)

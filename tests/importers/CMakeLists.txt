@@ -12,3 +12,4 @@ ridescope_gtest(test_writers SANITIZE
 ridescope_gtest(test_sim_files SANITIZE
   SOURCES test_vehicle_file.cpp test_scenario_file.cpp
   LIBS ridescope::importers)
+ridescope_gtest(test_scenario_writer SANITIZE SOURCES test_scenario_writer.cpp LIBS ridescope::importers)

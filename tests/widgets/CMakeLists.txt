@@ -5,4 +5,5 @@ ridescope_gtest(test_widgets GUI
     test_plot_layout.cpp
     test_channel_browser.cpp
     test_range_stats_panel.cpp
+    test_scenario_editor.cpp
   LIBS ridescope::widgets Qt6::Test)
