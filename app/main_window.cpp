@@ -3,12 +3,16 @@
 #include "app/default_layout.h"
 #include "app/ride_controller.h"
 #include "app/settings.h"
+#include "importers/resources.h"
 #include "importers/ride_loader.h"
+#include "importers/scenario_file.h"
+#include "importers/vehicle_file.h"
 #include "widgets/channel_browser.h"
 #include "widgets/plot_area.h"
 #include "widgets/plot_layout.h"
 #include "widgets/range_stats_panel.h"
 #include "widgets/ride_collection.h"
+#include "widgets/scenario_editor.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -72,6 +76,8 @@ void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open ride…"), this, &MainWindow::openDialog);
   open->setShortcut(QKeySequence::Open);
+  QAction* virtual_ride = file->addAction(tr("&New virtual ride…"), this, &MainWindow::newVirtualRide);
+  virtual_ride->setShortcut(QKeySequence::New);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
   file->addSeparator();
@@ -187,6 +193,19 @@ void MainWindow::rebuildRecentMenu() {
     recent_menu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFiles({f}); })->setToolTip(f);
   }
   recent_menu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::newVirtualRide() {
+  QStringList presets;
+  for (const std::string& p : vehiclePresets()) presets << QString::fromStdString(p);
+  ScenarioEditor editor(presets, this);
+  // A ride to start from: the bundled sample.
+  try {
+    editor.setScenario(loadScenario(sampleScenarioPath()));
+  } catch (const ImportError&) {
+  }
+  if (editor.exec() != QDialog::Accepted) return;
+  controller_->simulate(editor.scenario(), Settings::last_folder.value());
 }
 
 void MainWindow::openDialog() {

@@ -48,6 +48,7 @@ class MainWindow : public QMainWindow {
   void onRideOpened(int id);
   void onOpenFailed(const QString& path, const QString& error);
   void openDialog();
+  void newVirtualRide();
   void saveLayoutDialog();
   void loadLayoutDialog();
   void exportImageDialog();

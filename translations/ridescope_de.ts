@@ -259,6 +259,10 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>The language changes when ridescope starts next.</source>
         <translation>Die Sprache wechselt beim nächsten Start von ridescope.</translation>
     </message>
+    <message>
+        <source>&amp;New virtual ride…</source>
+        <translation>&amp;Neue virtuelle Fahrt…</translation>
+    </message>
 </context>
 <context>
     <name>ridescope::PlotArea</name>
@@ -356,6 +360,248 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>%1 %4 to %2 %4 (%3 %4)</source>
         <translation>%1 %4 bis %2 %4 (%3 %4)</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::ScenarioEditor</name>
+    <message>
+        <source>Pothole</source>
+        <translation>Schlagloch</translation>
+    </message>
+    <message>
+        <source>Kerb</source>
+        <translation>Bordstein</translation>
+    </message>
+    <message>
+        <source>Speed table</source>
+        <translation>Bodenschwelle</translation>
+    </message>
+    <message>
+        <source>Rail crossing</source>
+        <translation>Bahnübergang</translation>
+    </message>
+    <message>
+        <source>New virtual ride</source>
+        <translation>Neue virtuelle Fahrt</translation>
+    </message>
+    <message>
+        <source>A vehicle preset, or the path of a vehicle file</source>
+        <translation>Eine Fahrzeugvorlage oder der Pfad einer Fahrzeugdatei</translation>
+    </message>
+    <message>
+        <source>The same seed gives the same ride</source>
+        <translation>Derselbe Startwert ergibt dieselbe Fahrt</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation>Fahrzeug</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Beladung</translation>
+    </message>
+    <message>
+        <source>Rider (kg)</source>
+        <translation>Fahrer (kg)</translation>
+    </message>
+    <message>
+        <source>Passenger (kg)</source>
+        <translation>Sozius (kg)</translation>
+    </message>
+    <message>
+        <source>Luggage (kg)</source>
+        <translation>Gepäck (kg)</translation>
+    </message>
+    <message>
+        <source>Rider</source>
+        <translation>Fahrer</translation>
+    </message>
+    <message>
+        <source>Acceleration (m/s²)</source>
+        <translation>Beschleunigung (m/s²)</translation>
+    </message>
+    <message>
+        <source>Braking (m/s²)</source>
+        <translation>Verzögerung (m/s²)</translation>
+    </message>
+    <message>
+        <source>Maximum roll (°)</source>
+        <translation>Größter Rollwinkel (°)</translation>
+    </message>
+    <message>
+        <source>Length (m)</source>
+        <translation>Länge (m)</translation>
+    </message>
+    <message>
+        <source>Road class</source>
+        <translation>Straßenklasse</translation>
+    </message>
+    <message>
+        <source>Road profile (x,z CSV)</source>
+        <translation>Straßenprofil (x,z-CSV)</translation>
+    </message>
+    <message>
+        <source>Speed (km/h)</source>
+        <translation>Geschwindigkeit (km/h)</translation>
+    </message>
+    <message>
+        <source>Slope (%)</source>
+        <translation>Steigung (%)</translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation>Kurven</translation>
+    </message>
+    <message>
+        <source>A constant speed, "60", or a constant acceleration over the segment, "40–80"</source>
+        <translation>Eine konstante Geschwindigkeit, „60“, oder eine konstante Beschleunigung über den Abschnitt, „40–80“</translation>
+    </message>
+    <message>
+        <source>Curves along the segment, for example "100 m: R 40 m, 120° left, clothoid 20 m; 400 m: R 80 m, 90° right"</source>
+        <translation>Kurven im Abschnitt, zum Beispiel „100 m: R 40 m, 120° left, clothoid 20 m; 400 m: R 80 m, 90° right“ (Schlüsselwörter englisch)</translation>
+    </message>
+    <message>
+        <source>A measured road profile that replaces the road class; empty for none</source>
+        <translation>Ein gemessenes Straßenprofil anstelle der Straßenklasse; leer für keines</translation>
+    </message>
+    <message>
+        <source>At (m)</source>
+        <translation>Bei (m)</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Height (m)</source>
+        <translation>Höhe (m)</translation>
+    </message>
+    <message>
+        <source>The depth of a pothole</source>
+        <translation>Die Tiefe eines Schlaglochs</translation>
+    </message>
+    <message>
+        <source>Empty: the segment's speed</source>
+        <translation>Leer: die Geschwindigkeit des Abschnitts</translation>
+    </message>
+    <message>
+        <source>Duration (s)</source>
+        <translation>Dauer (s)</translation>
+    </message>
+    <message>
+        <source>Rider after (kg)</source>
+        <translation>Fahrer danach (kg)</translation>
+    </message>
+    <message>
+        <source>Passenger after (kg)</source>
+        <translation>Sozius danach (kg)</translation>
+    </message>
+    <message>
+        <source>Luggage after (kg)</source>
+        <translation>Gepäck danach (kg)</translation>
+    </message>
+    <message>
+        <source>The load from this stop on; empty: unchanged</source>
+        <translation>Die Beladung ab diesem Halt; leer: unverändert</translation>
+    </message>
+    <message>
+        <source>Add row</source>
+        <translation>Zeile hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove row</source>
+        <translation>Zeile entfernen</translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation>Simulieren</translation>
+    </message>
+    <message>
+        <source>Load scenario…</source>
+        <translation>Szenario laden…</translation>
+    </message>
+    <message>
+        <source>Save scenario…</source>
+        <translation>Szenario speichern…</translation>
+    </message>
+    <message>
+        <source>Segments</source>
+        <translation>Abschnitte</translation>
+    </message>
+    <message>
+        <source>Obstacles</source>
+        <translation>Hindernisse</translation>
+    </message>
+    <message>
+        <source>Stops</source>
+        <translation>Halte</translation>
+    </message>
+    <message>
+        <source>Virtual ride</source>
+        <translation>Virtuelle Fahrt</translation>
+    </message>
+    <message>
+        <source>key '%1': %2</source>
+        <translation>Schlüssel „%1“: %2</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 0 to 2^53, not '%1'</source>
+        <translation>muss eine ganze Zahl von 0 bis 2^53 sein, nicht „%1“</translation>
+    </message>
+    <message>
+        <source>unknown ISO 8608 class '%1' (A–H)</source>
+        <translation>unbekannte Klasse nach ISO 8608 „%1“ (A–H)</translation>
+    </message>
+    <message>
+        <source>expected "AT m: R RADIUS m, ANGLE° left or right, clothoid LENGTH m", not "%1"</source>
+        <translation>erwartet „AT m: R RADIUS m, ANGLE° left oder right, clothoid LENGTH m“, nicht „%1“</translation>
+    </message>
+    <message>
+        <source>unknown obstacle type '%1' (pothole, kerb, speed_table, rail_crossing)</source>
+        <translation>unbekannte Hindernisart „%1“ (pothole, kerb, speed_table, rail_crossing)</translation>
+    </message>
+    <message>
+        <source>Load scenario</source>
+        <translation>Szenario laden</translation>
+    </message>
+    <message>
+        <source>Scenario files (*.json);;All files (*)</source>
+        <translation>Szenariodateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>The scenario cannot be loaded:
+%1</source>
+        <translation>Das Szenario kann nicht geladen werden:
+%1</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>Szenario speichern</translation>
+    </message>
+    <message>
+        <source>The scenario cannot be saved:
+%1</source>
+        <translation>Das Szenario kann nicht gespeichert werden:
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::SimulateTask</name>
+    <message>
+        <source>Simulating %1</source>
+        <translation>%1 wird simuliert</translation>
+    </message>
+    <message>
+        <source>key '%1': %2</source>
+        <translation>Schlüssel „%1“: %2</translation>
     </message>
 </context>
 </TS>

@@ -9,6 +9,7 @@
 #include "widgets/plot_area.h"
 #include "widgets/qcustomplot_include.h"
 #include "widgets/ride_collection.h"
+#include "widgets/scenario_editor.h"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <cmath>
 
@@ -199,4 +201,38 @@ TEST(MainWindow, SampleRideOpensWithItsTruth) {
   QDir().mkpath(dir);
   QTest::qWait(200);  // let the queued replot paint
   ASSERT_TRUE(window.grab().save(dir + QStringLiteral("/sample_ride.png")));
+}
+
+TEST(MainWindow, NewVirtualRideIsSimulatedAndOpened) {
+  MainWindow window;
+  window.show();
+  QSignalSpy opened(window.rideController(), &RideController::rideOpened);
+  // The dialog runs modally: answer it once it is up, as a user would.
+  QTimer::singleShot(0, &window, [] {
+    for (QWidget* w : QApplication::topLevelWidgets()) {
+      if (auto* editor = qobject_cast<ScenarioEditor*>(w)) {
+        sim::Scenario s = editor->scenario();  // the sample ride, cut short
+        s.name = "short virtual ride";
+        s.segments.resize(1);
+        s.segments[0].length_m = 300;
+        s.segments[0].curves.clear();
+        s.obstacles.clear();
+        s.stops.clear();
+        editor->setScenario(s);
+        ASSERT_TRUE(editor->validationError().isEmpty()) << editor->validationError().toStdString();
+        editor->accept();
+      }
+    }
+  });
+  QAction* action = nullptr;
+  for (QAction* a : window.findChildren<QAction*>()) {
+    if (a->text() == MainWindow::tr("&New virtual ride…")) action = a;
+  }
+  ASSERT_NE(action, nullptr);
+  action->trigger();
+  ASSERT_TRUE(opened.wait(60'000));
+  const OpenRide* ride = window.rides()->find(opened.first().at(0).toInt());
+  ASSERT_NE(ride, nullptr);
+  EXPECT_EQ(ride->name, QStringLiteral("short virtual ride"));
+  EXPECT_TRUE(ride->ride->has("true_Fz_ft"));
 }

@@ -5,8 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
+#include <QDirIterator>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTranslator>
 
 TEST(Translations, GermanLoadsAndTranslatesTheMenus) {
@@ -17,6 +23,44 @@ TEST(Translations, GermanLoadsAndTranslatesTheMenus) {
   EXPECT_EQ(de.translate("ridescope::MainWindow", "Channels"), QStringLiteral("Kanäle"));
   EXPECT_TRUE(ridescope::installTranslations(*QCoreApplication::instance(), QStringLiteral("de")));
   EXPECT_EQ(QCoreApplication::translate("ridescope::MainWindow", "&View"), QStringLiteral("&Ansicht"));
+}
+
+TEST(Translations, EverySourceStringHasItsGermanTranslation) {
+  // lupdate over today's sources into a copy of the German file: a string the file lacks
+  // comes in as unfinished.
+  QTemporaryDir dir;
+  const QString copy = dir.filePath(QStringLiteral("ridescope_de.ts"));
+  ASSERT_TRUE(QFile::copy(QStringLiteral(RIDESCOPE_SOURCE_DIR "/translations/ridescope_de.ts"), copy));
+  // The build's own lupdate project (its sources and include paths), aimed at the copy.
+  QFile project_in(QStringLiteral(RIDESCOPE_LUPDATE_PROJECT));
+  ASSERT_TRUE(project_in.open(QIODevice::ReadOnly)) << project_in.fileName().toStdString();
+  QJsonObject project = QJsonDocument::fromJson(project_in.readAll()).object();
+  project[QStringLiteral("translations")] = QJsonArray{copy};
+  // Today's sources, not the list of the last configure.
+  QJsonArray sources;
+  for (const char* folder : {"/app", "/widgets"}) {
+    QDirIterator it(QStringLiteral(RIDESCOPE_SOURCE_DIR) + QLatin1String(folder), {QStringLiteral("*.cpp"), QStringLiteral("*.h")},
+                    QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) sources.append(it.next());
+  }
+  project[QStringLiteral("sources")] = sources;
+  const QString project_path = dir.filePath(QStringLiteral("project.json"));
+  QFile project_out(project_path);
+  ASSERT_TRUE(project_out.open(QIODevice::WriteOnly));
+  project_out.write(QJsonDocument(project).toJson());
+  project_out.close();
+  QProcess lupdate;
+  lupdate.start(QStringLiteral(RIDESCOPE_LUPDATE), {QStringLiteral("-silent"), QStringLiteral("-locations"),
+                                                     QStringLiteral("none"), QStringLiteral("-project"), project_path});
+  ASSERT_TRUE(lupdate.waitForFinished(60'000));
+  ASSERT_EQ(lupdate.exitCode(), 0) << lupdate.readAllStandardError().toStdString();
+  QFile ts(copy);
+  ASSERT_TRUE(ts.open(QIODevice::ReadOnly));
+  const QString text = QString::fromUtf8(ts.readAll());
+  QStringList missing;
+  const QRegularExpression unfinished(QStringLiteral("<source>([^<]*)</source>\\s*<translation type=\"unfinished\""));
+  for (auto m = unfinished.globalMatch(text); m.hasNext();) missing << m.next().captured(1);
+  EXPECT_TRUE(missing.isEmpty()) << "not translated: " << missing.join(QStringLiteral(" | ")).toStdString();
 }
 
 TEST(Translations, GermanIsComplete) {
