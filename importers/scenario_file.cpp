@@ -1,5 +1,7 @@
 #include "importers/scenario_file.h"
 
+#include "importers/scenario_units.h"
+
 #include "importers/vehicle_file.h"
 
 #include <QByteArray>
@@ -27,6 +29,8 @@
 namespace ridescope {
 namespace {
 
+using namespace scenario_units;
+
 using sim::CurveSpec;
 using sim::ObstacleSpec;
 using sim::Scenario;
@@ -34,8 +38,6 @@ using sim::SegmentSpec;
 using sim::StopSpec;
 
 // Unit conversions at the file's boundary (scenario.md: km/h and percent in the file).
-constexpr double kMpsPerKmh = 1.0 / 3.6;
-constexpr double kFractionPerPercent = 0.01;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // Plausibility limits of the values scenario.md leaves open.

@@ -1,5 +1,7 @@
 #include "importers/scenario_writer.h"
 
+#include "importers/scenario_units.h"
+
 #include "importers/atomic_file.h"
 #include "importers/vehicle_file.h"
 
@@ -22,11 +24,8 @@
 namespace ridescope {
 namespace {
 
-// The reader's conversions (scenario_file.cpp): km/h and percent in the file.
-constexpr double kMpsPerKmh = 1.0 / 3.6;
-constexpr double kKmhPerMps = 3.6;
-constexpr double kFractionPerPercent = 0.01;
-constexpr double kPercentPerFraction = 100.0;
+using namespace scenario_units;
+
 
 std::string shortest(double value) {
   char buffer[64];

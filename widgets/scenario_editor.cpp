@@ -1,5 +1,7 @@
 #include "widgets/scenario_editor.h"
 
+#include "importers/scenario_units.h"
+
 #include "importers/import_error.h"
 #include "importers/scenario_file.h"
 #include "importers/scenario_writer.h"
@@ -39,11 +41,8 @@
 namespace ridescope {
 namespace {
 
-// The file's units (scenario.md), converted as the file reader does.
-constexpr double kMpsPerKmh = 1.0 / 3.6;
-constexpr double kKmhPerMps = 3.6;
-constexpr double kFractionPerPercent = 0.01;
-constexpr double kPercentPerFraction = 100.0;
+using namespace scenario_units;
+
 // Digits shown for a value that went through a unit conversion (50 km/h, not 50.00000000000001).
 constexpr int kConvertedDigits = 12;
 // Largest seed a scenario file holds (a JSON number is a double).
