@@ -21,6 +21,9 @@ add_library(ridescope_engine
   src/sim/motorcycle.cpp
   src/sim/sensors.cpp
   src/sim/simulation.cpp
+  src/loads/slope_estimator.cpp
+  src/loads/driveline.cpp
+  src/loads/mass_estimator.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

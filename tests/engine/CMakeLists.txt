@@ -5,3 +5,4 @@ ridescope_gtest(test_engine SANITIZE
 add_subdirectory(road)
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(loads)

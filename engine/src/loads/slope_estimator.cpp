@@ -1,0 +1,101 @@
+#include "ridescope/engine/loads/slope_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridescope::loads {
+namespace {
+constexpr double kGravity = 9.81;  // g of eq. 2.3, m/s²
+}
+
+SlopeEstimator::SlopeEstimator(SlopeEstimatorTuning tuning) : tuning_(tuning) { reset(); }
+
+void SlopeEstimator::reset() {
+  x_.setZero();
+  P_.setZero();
+  P_(V, V) = tuning_.initial_velocity_variance_m2_per_s2;
+  P_(PHI, PHI) = tuning_.initial_slope_variance;
+  initialised_ = false;
+  active_ = false;
+  conditions_met_ = false;
+  since_conditions_s_ = 0.0;
+  last_v_ = 0.0;
+  vdot_mps2_ = 0.0;
+  innovation_ = 0.0;
+  prev_ax_ = 0.0;
+}
+
+// eq. 2.7: A_s = [1 −s g; 0 1].
+Eigen::Matrix2d SlopeEstimator::systemMatrix(double dt_s) {
+  Eigen::Matrix2d A;
+  A << 1.0, -dt_s * kGravity, 0.0, 1.0;
+  return A;
+}
+
+// eq. 2.7: B_s = [s; 0].
+Eigen::Vector2d SlopeEstimator::inputMatrix(double dt_s) { return {dt_s, 0.0}; }
+
+// eq. 2.8: H_s = [1 0].
+Eigen::RowVector2d SlopeEstimator::measurementMatrix() { return {1.0, 0.0}; }
+
+SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
+  const double dt = in.dt_s;
+  if (!initialised_ || !(dt > 0.0)) {
+    x_(V) = in.v_mps;
+    last_v_ = in.v_mps;
+    prev_ax_ = in.ax_mps2;
+    initialised_ = true;
+    return {slope_rad(), slope_variance_rad2(), active_};
+  }
+
+  // v̇ from the wheel speed, low-pass filtered (thesis-notes.md: not raw a_x).
+  const double raw_vdot = (in.v_mps - last_v_) / dt;
+  last_v_ = in.v_mps;
+  const double a = dt / (tuning_.acceleration_filter_time_constant_s + dt);
+  vdot_mps2_ += a * (raw_vdot - vdot_mps2_);
+
+  // On/off logic of section 2.3.1.
+  conditions_met_ = std::abs(in.yaw_rate_radps) < tuning_.max_yaw_rate_radps &&
+                    std::abs(vdot_mps2_) < tuning_.max_acceleration_mps2;
+  since_conditions_s_ = conditions_met_ ? since_conditions_s_ + dt : 0.0;
+  active_ = conditions_met_ && since_conditions_s_ >= tuning_.reactivation_delay_s;
+
+  const double R = tuning_.velocity_noise_variance_m2_per_s2;
+  if (active_) {
+    // Prediction, eq. 2.7 (explicit Euler of eq. 2.3 with a_x|k−1 as in eq. 2.4).
+    const Eigen::Matrix2d A = systemMatrix(dt);
+    x_ = A * x_ + inputMatrix(dt) * prev_ax_;
+    Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
+    Q(V, V) = tuning_.velocity_process_density_m2_per_s3 * dt;
+    Q(PHI, PHI) = tuning_.slope_process_density_per_s * dt;
+    P_ = A * P_ * A.transpose() + Q;
+    // Correction with z_s = v, eq. 2.8 (scalar innovation: S is 1×1).
+    const Eigen::RowVector2d H = measurementMatrix();
+    innovation_ = in.v_mps - H * x_;
+    const double S = (H * P_ * H.transpose())(0, 0) + R;
+    const Eigen::Vector2d K = P_ * H.transpose() / S;
+    x_ += K * innovation_;
+    // Joseph form keeps P symmetric and positive.
+    const Eigen::Matrix2d IKH = Eigen::Matrix2d::Identity() - K * H;
+    P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+    x_(PHI) = std::clamp(x_(PHI), -0.99, 0.99);
+  } else {
+    // Held: Φ and P_ΦΦ unchanged; the velocity state follows the measurement.
+    x_(V) = in.v_mps;
+    P_(V, V) = R;
+    P_(V, PHI) = P_(PHI, V) = 0.0;
+    innovation_ = 0.0;
+  }
+  prev_ax_ = in.ax_mps2;
+  return {slope_rad(), slope_variance_rad2(), active_};
+}
+
+double SlopeEstimator::slope_rad() const { return std::asin(x_(PHI)); }
+
+double SlopeEstimator::slope_variance_rad2() const {
+  // α = asin Φ: dα/dΦ = 1/√(1 − Φ²), so Var α = Var Φ / (1 − Φ²).
+  const double phi = x_(PHI);
+  return P_(PHI, PHI) / (1.0 - phi * phi);
+}
+
+}  // namespace ridescope::loads

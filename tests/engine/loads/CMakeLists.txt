@@ -1,0 +1,2 @@
+# Load estimators of chapter 2: road slope, driveline, mass.
+ridescope_gtest(test_engine_estimators SANITIZE SOURCES test_slope_mass.cpp LIBS ridescope::engine)
