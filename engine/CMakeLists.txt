@@ -24,6 +24,11 @@ add_library(ridescope_engine
   src/loads/slope_estimator.cpp
   src/loads/driveline.cpp
   src/loads/mass_estimator.cpp
+  src/loads/fir_filter.cpp
+  src/loads/preprocessor.cpp
+  src/loads/wheel_forces.cpp
+  src/loads/rainflow.cpp
+  src/loads/damage.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,81 @@
+#pragma once
+// Linear-phase FIR filters and numerical differentiators of the preprocessor (thesis
+// section 2.3.6: "Linear finite impulse response filters (FIR) were implemented. They are
+// designed to have a linear phase delay, which makes the synchronisation of all required
+// signals feasible"; Hamming [25]).
+//
+// Design: windowed sinc with a Hamming window, w[n] = 0.54 − 0.46 cos(2πn / (N − 1)),
+// N odd. The low-pass h[n] = 2 f_c/f_s · sinc(2 f_c/f_s · (n − M)) · w[n], M = (N − 1)/2,
+// is scaled to a DC gain of exactly 1; the high-pass is its spectral inversion
+// δ[n − M] − h_lp[n] (DC gain exactly 0). Both gains are 1/2 (−6 dB) at the cut-off, and
+// low-pass plus high-pass of the same design is a pure delay of M samples: what one
+// filter removes the other keeps (the two domains of Figure 2.3 split at f_c without a gap
+// or an overlap). The Hamming window gives ≈ 53 dB stop-band attenuation and a transition
+// band ≈ 3.3 f_s / N wide. The taps are symmetric, so the phase is linear and every
+// frequency is delayed by the same group delay M = (N − 1)/2 samples.
+//
+// Online: push() takes one sample and returns one; the first sample primes the history
+// (as if the signal had always had that value), so a low-pass starts at its input and a
+// high-pass at 0, without a start-up transient.
+
+#include <cstddef>
+#include <vector>
+
+namespace ridescope::loads {
+
+enum class FirType { LowPass, HighPass };
+
+// Odd number of taps for a Hamming-windowed sinc whose transition band is
+// `transition_hz` wide at `sample_rate_hz`: N ≥ 3.3 f_s / Δf, at least 3.
+int hammingTapsForTransition(double transition_hz, double sample_rate_hz);
+
+// The taps of the windowed-sinc design above. Throws std::invalid_argument for an even or
+// non-positive `taps` or a cut-off outside (0, f_s/2).
+std::vector<double> designWindowedSinc(FirType type, double cutoff_hz, double sample_rate_hz, int taps);
+
+class FirFilter {
+ public:
+  FirFilter(FirType type, double cutoff_hz, double sample_rate_hz, int taps);
+  // Any symmetric (linear-phase) set of taps; throws std::invalid_argument when empty.
+  explicit FirFilter(std::vector<double> taps);
+
+  double push(double x);
+  // Forget the history; the next sample primes it again.
+  void reset() { primed_ = false; }
+
+  int taps() const { return static_cast<int>(taps_.size()); }
+  // Group delay (N − 1)/2 samples (exact for symmetric taps).
+  int delay_samples() const { return (taps() - 1) / 2; }
+  const std::vector<double>& coefficients() const { return taps_; }
+  // |H(e^{jω})| at f_hz for sampling at sample_rate_hz (for tests and plots).
+  double amplitudeResponse(double f_hz, double sample_rate_hz) const;
+
+ private:
+  std::vector<double> taps_;
+  std::vector<double> history_;  // 2N: every sample is written twice for a contiguous dot product
+  std::size_t newest_ = 0;
+  bool primed_ = false;
+};
+
+// Numerical derivative by central differences at a fixed sample rate: first order
+// y[n] = (x[n] − x[n−2]) / (2 Δt), second order y[n] = (x[n] − 2 x[n−1] + x[n−2]) / Δt².
+// Both are the derivative at sample n − 1: delay 1 sample, no phase error beyond it (the
+// stencils are symmetric about n − 1). The first sample primes the history (derivative 0).
+class Differentiator {
+ public:
+  Differentiator(double sample_rate_hz, int order);
+
+  double push(double x);
+  void reset() { primed_ = false; }
+
+  int order() const { return order_; }
+  static constexpr int delay_samples() { return 1; }
+
+ private:
+  double rate_hz_;
+  int order_;
+  double x1_ = 0.0, x2_ = 0.0;  // x[n−1], x[n−2]
+  bool primed_ = false;
+};
+
+}  // namespace ridescope::loads

@@ -1,0 +1,121 @@
+#include "ridescope/engine/loads/preprocessor.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace ridescope::loads {
+namespace {
+
+// Channels of the signal buffer.
+enum Channel : std::size_t {
+  kV, kAx, kAz, kRoll, kRollRate, kRollAccel, kTravelFt, kTravelRr, kTravelAccelFt, kTravelAccelRr,
+  kPFt, kPRr, kTe, kGear, kOmegaFt, kOmegaRr, kOmegaDotFt, kOmegaDotRr, kSlope, kMass, kChannels
+};
+
+int tapsFor(const VehicleParameters& vehicle, double rate_hz, const PreprocessorSettings& s) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("Preprocessor: the sample rate must be positive");
+  if (s.estimator_delay_samples < 0) throw std::invalid_argument("Preprocessor: negative estimator delay");
+  if (s.filter_taps != 0) return s.filter_taps;
+  return hammingTapsForTransition(0.5 * vehicle.crossover_frequency_hz, rate_hz);
+}
+
+std::array<int, kChannels> arrivalDelays(int M, int estimator_delay) {
+  std::array<int, kChannels> d{};  // unfiltered: 0
+  const int D1 = Differentiator::delay_samples();
+  d[kAx] = d[kAz] = d[kRollRate] = d[kTravelFt] = d[kTravelRr] = M;
+  d[kRollAccel] = d[kTravelAccelFt] = d[kTravelAccelRr] = M + D1;
+  d[kOmegaDotFt] = d[kOmegaDotRr] = D1;
+  d[kSlope] = d[kMass] = estimator_delay;
+  return d;
+}
+
+}  // namespace
+
+Preprocessor::Preprocessor(const VehicleParameters& vehicle, double sample_rate_hz, const PreprocessorSettings& settings)
+    : rate_hz_(sample_rate_hz),
+      fc_hz_(vehicle.crossover_frequency_hz),
+      h0_m_(vehicle.cog_height_m),
+      inv_beta_ft_(1.0 / vehicle.velocity_ratio_front),
+      inv_beta_rr_(1.0 / vehicle.velocity_ratio_rear),
+      lp_ax_(FirType::LowPass, fc_hz_, sample_rate_hz, tapsFor(vehicle, sample_rate_hz, settings)),
+      lp_az_(lp_ax_.coefficients()),
+      lp_roll_rate_(lp_ax_.coefficients()),
+      hp_s_ft_(FirType::HighPass, fc_hz_, sample_rate_hz, lp_ax_.taps()),
+      hp_s_rr_(hp_s_ft_.coefficients()),
+      d_roll_rate_(sample_rate_hz, 1),
+      dd_s_ft_(sample_rate_hz, 2),
+      dd_s_rr_(sample_rate_hz, 2),
+      d_omega_ft_(sample_rate_hz, 1),
+      d_omega_rr_(sample_rate_hz, 1),
+      buffer_(arrivalDelays(lp_ax_.delay_samples(), settings.estimator_delay_samples)),
+      in_(kChannels, 0.0),
+      out_(kChannels, 0.0) {}
+
+PreprocessedSample Preprocessor::push(const OnboardSample& s) {
+  // Filter (Table 2.1) and differentiate; each value carries its own delay here.
+  in_[kV] = s.v_mps;
+  in_[kAx] = lp_ax_.push(s.ax_mps2);
+  in_[kAz] = lp_az_.push(s.az_mps2);
+  in_[kRoll] = s.roll_rad;
+  in_[kRollRate] = lp_roll_rate_.push(s.roll_rate_radps);
+  in_[kRollAccel] = d_roll_rate_.push(in_[kRollRate]);  // ω̇_x, eq. 2.42
+  // Wheel travel from the sensor's (eq. 4.2), compression positive; high-pass at f_c, then
+  // s̈ for eq. 2.44–2.45.
+  in_[kTravelFt] = hp_s_ft_.push(s.s_ft_m * inv_beta_ft_);
+  in_[kTravelRr] = hp_s_rr_.push(s.s_rr_m * inv_beta_rr_);
+  in_[kTravelAccelFt] = dd_s_ft_.push(in_[kTravelFt]);
+  in_[kTravelAccelRr] = dd_s_rr_.push(in_[kTravelRr]);
+  in_[kPFt] = s.p_ft_Pa;
+  in_[kPRr] = s.p_rr_Pa;
+  in_[kTe] = s.Te_Nm;
+  in_[kGear] = static_cast<double>(s.gear);
+  in_[kOmegaFt] = s.omega_ft_radps;
+  in_[kOmegaRr] = s.omega_rr_radps;
+  in_[kOmegaDotFt] = d_omega_ft_.push(s.omega_ft_radps);
+  in_[kOmegaDotRr] = d_omega_rr_.push(s.omega_rr_radps);
+  in_[kSlope] = s.slope_rad;
+  in_[kMass] = s.mass_kg;
+
+  // Align (Figure 2.8, signal buffer).
+  buffer_.push(in_, out_);
+
+  // Correct (eq. 2.35–2.37) at the common instant.
+  PreprocessedSample p;
+  p.index = count_ - buffer_.total_delay();
+  ++count_;
+  p.v_mps = out_[kV];
+  p.ax_mps2 = out_[kAx];
+  p.az_raw_mps2 = out_[kAz];
+  p.roll_rad = out_[kRoll];
+  const double c = std::cos(p.roll_rad), sn = std::sin(p.roll_rad);
+  p.az_mps2 = p.az_raw_mps2 * c;  // eq. 2.37
+  p.cog_height_m = h0_m_ * c;     // eq. 2.35
+  p.cog_depth_m = h0_m_ * sn;     // eq. 2.36
+  p.roll_rate_radps = out_[kRollRate];
+  p.roll_accel_radps2 = out_[kRollAccel];
+  p.travel_ft_m = out_[kTravelFt];
+  p.travel_rr_m = out_[kTravelRr];
+  p.travel_accel_ft_mps2 = out_[kTravelAccelFt];
+  p.travel_accel_rr_mps2 = out_[kTravelAccelRr];
+  p.p_ft_Pa = out_[kPFt];
+  p.p_rr_Pa = out_[kPRr];
+  p.Te_Nm = out_[kTe];
+  p.gear = static_cast<int>(std::lround(out_[kGear]));
+  p.omega_ft_radps = out_[kOmegaFt];
+  p.omega_rr_radps = out_[kOmegaRr];
+  p.omega_dot_ft_radps2 = out_[kOmegaDotFt];
+  p.omega_dot_rr_radps2 = out_[kOmegaDotRr];
+  p.slope_rad = out_[kSlope];
+  p.mass_kg = out_[kMass];
+  return p;
+}
+
+void Preprocessor::reset() {
+  for (FirFilter* f : {&lp_ax_, &lp_az_, &lp_roll_rate_, &hp_s_ft_, &hp_s_rr_}) f->reset();
+  for (Differentiator* d : {&d_roll_rate_, &dd_s_ft_, &dd_s_rr_, &d_omega_ft_, &d_omega_rr_}) d->reset();
+  buffer_.reset();
+  count_ = 0;
+}
+
+}  // namespace ridescope::loads
