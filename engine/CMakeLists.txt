@@ -21,6 +21,8 @@ add_library(ridescope_engine
   src/sim/motorcycle.cpp
   src/sim/sensors.cpp
   src/sim/simulation.cpp
+  src/loads/rainflow.cpp
+  src/loads/damage.cpp
   src/loads/slope_estimator.cpp
   src/loads/driveline.cpp
   src/loads/mass_estimator.cpp
