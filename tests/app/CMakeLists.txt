@@ -5,7 +5,6 @@ target_compile_definitions(test_cli PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:
 
 ridescope_gtest(test_main_window GUI SOURCES test_main_window.cpp test_translations.cpp
   LIBS ridescope::app Qt6::Test)
-target_compile_definitions(test_main_window PRIVATE RIDESCOPE_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
-  RIDESCOPE_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/app/.lupdate/ridescope_project.json")
+target_compile_definitions(test_main_window PRIVATE RIDESCOPE_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
 qt_add_resources(test_main_window "test_translations" PREFIX "/i18n" BASE ${PROJECT_BINARY_DIR}/app
   FILES ${RIDESCOPE_QM_FILES})

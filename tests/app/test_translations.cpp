@@ -31,11 +31,14 @@ TEST(Translations, EverySourceStringHasItsGermanTranslation) {
   QTemporaryDir dir;
   const QString copy = dir.filePath(QStringLiteral("ridescope_de.ts"));
   ASSERT_TRUE(QFile::copy(QStringLiteral(RIDESCOPE_SOURCE_DIR "/translations/ridescope_de.ts"), copy));
-  // The build's own lupdate project (its sources and include paths), aimed at the copy.
-  QFile project_in(QStringLiteral(RIDESCOPE_LUPDATE_PROJECT));
-  ASSERT_TRUE(project_in.open(QIODevice::ReadOnly)) << project_in.fileName().toStdString();
-  QJsonObject project = QJsonDocument::fromJson(project_in.readAll()).object();
-  project[QStringLiteral("translations")] = QJsonArray{copy};
+  // An lupdate project of today's sources with the include paths that let lupdate see the
+  // classes' namespaces, aimed at the copy.
+  QJsonObject project{
+      {QStringLiteral("projectFile"), QStringLiteral(RIDESCOPE_SOURCE_DIR "/app/CMakeLists.txt")},
+      {QStringLiteral("includePaths"),
+       QJsonArray{QStringLiteral(RIDESCOPE_SOURCE_DIR), QStringLiteral(RIDESCOPE_SOURCE_DIR "/engine/include")}},
+      {QStringLiteral("translations"), QJsonArray{copy}},
+  };
   // Today's sources, not the list of the last configure.
   QJsonArray sources;
   for (const char* folder : {"/app", "/widgets"}) {

@@ -24,3 +24,8 @@ ridescope_warnings(bench_road)
 add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_simulate)
+
+# One step of the simulator's motorcycle.
+add_executable(bench_motorcycle bench_motorcycle.cpp)
+target_link_libraries(bench_motorcycle PRIVATE ridescope::importers benchmark::benchmark)
+ridescope_warnings(bench_motorcycle)

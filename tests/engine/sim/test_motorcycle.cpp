@@ -9,7 +9,6 @@
 #include "../model/test_vehicle.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -24,18 +23,6 @@ constexpr double g = Motorcycle::kGravity;
 constexpr double kRider = 85.0;
 constexpr double kDt = 1e-3;
 constexpr double kPi = std::numbers::pi;
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
 
 VehicleParameters vehicle() { return testing::table32Vehicle(); }
 
@@ -426,31 +413,6 @@ TEST(Motorcycle, EmergencyStopComesToRestWithoutOscillation) {
   }
   EXPECT_TRUE(bike.state().at_rest);
   EXPECT_LT(worst_spin, 10.0 / 0.31 + 1.0);
-}
-
-TEST(Motorcycle, StepCost) {
-  Motorcycle bike(vehicle(), kRider);
-  bike.setSpeed(20.0);
-  Motorcycle::Inputs in;
-  in.gear = 4;
-  in.engine_torque_Nm = 20.0;
-  bike.settle(in);
-  const int steps = kSanitized ? 20000 : 1000000;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < steps; ++i) {
-    const double s = bike.state().s_m;
-    in.road_ft_m = 0.005 * std::sin(3.0 * s) + 0.002 * std::sin(17.0 * s);
-    in.road_rr_m = 0.005 * std::sin(3.0 * (s - 1.5)) + 0.002 * std::sin(17.0 * (s - 1.5));
-    bike.step(kDt, in);
-  }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / steps;
-  std::printf("step cost: %.0f ns (road evaluation included)\n", ns);
-  EXPECT_TRUE(std::isfinite(bike.state().zs_m));
-#ifdef NDEBUG
-  if (!kSanitized) {
-    EXPECT_LT(ns, 2000.0);
-  }
-#endif
 }
 
 }  // namespace
