@@ -3,6 +3,7 @@
 
 #include "importers/scenario_file.h"
 #include "importers/vehicle_file.h"
+#include "ridescope/engine/sim/road_surface.h"
 #include "ridescope/engine/sim/simulation.h"
 
 #include <benchmark/benchmark.h>
@@ -43,6 +44,22 @@ void BM_SimulateOneHour(benchmark::State& state) {
   state.counters["s_per_hour"] = computed_s / static_cast<double>(state.iterations()) * 3600.0 / ridden_s;
 }
 BENCHMARK(BM_SimulateOneHour)->Unit(benchmark::kSecond)->Iterations(2);
+
+// The road under it: 10 km of class C profile on the 5 cm grid.
+void BM_RoadSurfaceTenKilometres(benchmark::State& state) {
+  using namespace ridescope::sim;
+  Scenario scenario;
+  for (int i = 0; i < 10; ++i) {
+    SegmentSpec segment;
+    segment.length_m = 1000.0;
+    segment.road_class = ridescope::road::RoadClass::C;
+    segment.speed_start_mps = segment.speed_end_mps = 20.0;
+    scenario.segments.push_back(segment);
+  }
+  const Route route = Route::build(scenario);
+  for (auto _ : state) benchmark::DoNotOptimize(RoadSurface::build(scenario, route).grid().size());
+}
+BENCHMARK(BM_RoadSurfaceTenKilometres)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

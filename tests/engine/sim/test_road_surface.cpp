@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -210,20 +209,13 @@ TEST(RoadSurface, RefusesObstaclesOffTheRouteOrOverlapping) {
   EXPECT_EQ(key(two), "obstacles[1].at_m");
 }
 
-TEST(RoadSurface, GeneratesTenKilometresQuickly) {
+TEST(RoadSurface, GridCoversTenKilometresAtItsStep) {
+  // How long this takes is measured by bench_simulate, not here.
   Scenario sc;
   for (int i = 0; i < 10; ++i) sc.segments.push_back(segment(1000.0, road::RoadClass::C));
   const Route route = Route::build(sc);
-  const auto t0 = std::chrono::steady_clock::now();
   const RoadSurface rs = RoadSurface::build(sc, route);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  RecordProperty("generate_10km_s", std::to_string(seconds));
-  std::printf("10 km of road (%zu grid points): %.3f s\n", rs.grid().size(), seconds);
-  EXPECT_EQ(rs.grid().size(), 200002u);
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  EXPECT_LT(seconds, 2.0);  // about 0.5 s on one core; generous for a shared machine
-#endif
+  EXPECT_EQ(rs.grid().size(), 200002u);  // 10 km at 0.05 m, both ends
 }
 
 }  // namespace
