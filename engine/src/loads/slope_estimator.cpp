@@ -8,6 +8,14 @@ namespace {
 constexpr double kGravity = 9.81;  // g of eq. 2.3, m/s²
 }
 
+// a_x without the body's pitch on its springs (see the header): (a_x − g C κ v²) / (1 + m g C).
+double SlopeEstimator::correctedAx(const SlopeInput& in) const {
+  const double C = tuning_.pitch_compliance_rad_per_N;
+  if (C == 0.0) return in.ax_mps2;
+  return (in.ax_mps2 - kGravity * C * tuning_.compliance_drag_kg_per_m * in.v_mps * in.v_mps) /
+         (1.0 + tuning_.compliance_mass_kg * kGravity * C);
+}
+
 SlopeEstimator::SlopeEstimator(SlopeEstimatorTuning tuning) : tuning_(tuning) { reset(); }
 
 void SlopeEstimator::reset() {
@@ -43,7 +51,7 @@ SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
   if (!initialised_ || !(dt > 0.0)) {
     x_(V) = in.v_mps;
     last_v_ = in.v_mps;
-    prev_ax_ = in.ax_mps2;
+    prev_ax_ = correctedAx(in);
     initialised_ = true;
     return {slope_rad(), slope_variance_rad2(), active_};
   }
@@ -86,8 +94,22 @@ SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
     P_(V, PHI) = P_(PHI, V) = 0.0;
     innovation_ = 0.0;
   }
-  prev_ax_ = in.ax_mps2;
+  prev_ax_ = correctedAx(in);
   return {slope_rad(), slope_variance_rad2(), active_};
+}
+
+double pitchCompliance_rad_per_N(const VehicleParameters& vehicle) {
+  const double p = vehicle.wheelbase_m;
+  return vehicle.cog_height_m / (p * p) *
+         (1.0 / vehicle.stiffness_front_N_per_m + 1.0 / vehicle.stiffness_rear_N_per_m);
+}
+
+SlopeEstimatorTuning withPitchCompliance(SlopeEstimatorTuning tuning, const VehicleParameters& vehicle,
+                                         double mass_kg) {
+  tuning.pitch_compliance_rad_per_N = pitchCompliance_rad_per_N(vehicle);
+  tuning.compliance_mass_kg = mass_kg;
+  tuning.compliance_drag_kg_per_m = vehicle.drag_coefficient_kg_per_m;
+  return tuning;
 }
 
 double SlopeEstimator::slope_rad() const { return std::asin(x_(PHI)); }

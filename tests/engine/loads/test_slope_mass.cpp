@@ -116,6 +116,29 @@ TEST(SlopeEstimator, SlopeVarianceIsPhiVariancePropagatedThroughArcsin) {
   EXPECT_NEAR(spread * spread, est.slope_variance_rad2(), 1e-6 * est.slope_variance_rad2());
 }
 
+TEST(SlopeEstimator, PitchComplianceRemovesTheBodysPitchOnItsSprings) {
+  VehicleParameters v = testVehicle();
+  v.wheelbase_m = 1.5;
+  v.cog_height_m = 0.6;
+  v.stiffness_front_N_per_m = 17000;
+  v.stiffness_rear_N_per_m = 16000;
+  const double C = pitchCompliance_rad_per_N(v);
+  EXPECT_NEAR(C, 0.6 / 2.25 * (1.0 / 17000 + 1.0 / 16000), 1e-15);
+  // Constant speed on 20 %: the ground carries m g sin α + κ v² and the body pitches by C
+  // times that; the IMU reads g sin(α + θ).
+  const double m = 330.0, speed = 20.0, alpha = std::atan(0.2);
+  const double theta = C * (m * kG * std::sin(alpha) + 0.35 * speed * speed);
+  const double ax = kG * std::sin(alpha + theta);
+  SlopeEstimator rigid;
+  SlopeEstimator sprung(withPitchCompliance({}, v, m));
+  for (int k = 0; k < 6000; ++k) {
+    rigid.step({kDt, ax, speed, 0.0});
+    sprung.step({kDt, ax, speed, 0.0});
+  }
+  EXPECT_GT(rigid.slope_rad() - alpha, 0.015);           // the rigid model reads the pitch as slope
+  EXPECT_NEAR(sprung.slope_rad(), alpha, 2e-3);          // small-angle model of the correction
+}
+
 TEST(SlopeEstimator, MatricesAreThoseOfEq2_7And2_8) {
   const Eigen::Matrix2d A = SlopeEstimator::systemMatrix(0.01);
   EXPECT_DOUBLE_EQ(A(0, 0), 1.0);

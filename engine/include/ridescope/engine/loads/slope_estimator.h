@@ -16,6 +16,17 @@
 // learnt about Φ, and nothing is forgotten either); the velocity state follows the
 // measurement (v := z, P_vv := R_s, P_vΦ := 0) so that the filter restarts without a
 // transient. slope_rad() delivers the last valid value meanwhile.
+//
+// Pitch compliance. The thesis assumes a rigid motorcycle, so that the pitch of the IMU is
+// the road slope (Figure 2.4). On springs, the ground's longitudinal force
+// F_x = m (v̇ + g sin α) + κ v² transfers the load F_x h / p from one wheel to the other and
+// pitches the body by θ = C F_x, C = h / p² (1/k_ft + 1/k_rr); the IMU then reads
+// a_x ≈ (v̇ + g sin α)(1 + m g C) + g C κ v². With a compliance C > 0 the filter takes as its
+// input the specific force with that pitch removed, (a_x − g C κ v²) / (1 + m g C), and
+// eq. 2.2–2.8 hold as printed. C = 0 is the thesis' rigid motorcycle; pitchCompliance()
+// gives C from the vehicle's springs.
+
+#include "ridescope/engine/vehicle.h"
 
 #include <Eigen/Core>
 
@@ -40,7 +51,20 @@ struct SlopeEstimatorTuning {
   double acceleration_filter_time_constant_s = 0.2;
   // Time the conditions must hold again before the filter updates.
   double reactivation_delay_s = 0.5;
+  // C (rad/N): body pitch per newton of longitudinal ground force; 0 for a rigid motorcycle
+  // (the thesis). See pitchCompliance().
+  double pitch_compliance_rad_per_N = 0.0;
+  // m and κ of the pitch correction: the mass the load transfer acts on and the drag.
+  double compliance_mass_kg = 330.0;
+  double compliance_drag_kg_per_m = 0.0;
 };
+
+// C = h / p² · (1/k_ft + 1/k_rr) (wheel rates of Table 3.2): the pitch of the body on its
+// springs per newton of longitudinal ground force.
+double pitchCompliance_rad_per_N(const VehicleParameters& vehicle);
+// The tuning with the vehicle's pitch compliance, drag and `mass_kg` filled in.
+SlopeEstimatorTuning withPitchCompliance(SlopeEstimatorTuning tuning, const VehicleParameters& vehicle,
+                                         double mass_kg);
 
 struct SlopeInput {
   double dt_s = 0.01;             // s of eq. 2.4: time since the previous sample
@@ -70,6 +94,8 @@ class SlopeEstimator {
 
   double slope_rad() const;            // α = asin Φ, last valid value while off
   double slope_variance_rad2() const;  // Var α ≈ Var Φ / (1 − Φ²) (first order)
+  // The filter's input: a_x with the pitch on the springs removed (a_x itself for C = 0).
+  double corrected_ax_mps2() const { return prev_ax_; }
   bool active() const { return active_; }
 
   // Internals for the views.
@@ -87,6 +113,8 @@ class SlopeEstimator {
   static Eigen::RowVector2d measurementMatrix();      // H_s
 
  private:
+  double correctedAx(const SlopeInput& in) const;
+
   SlopeEstimatorTuning tuning_;
   State x_;
   Covariance P_;
