@@ -29,3 +29,8 @@ ridescope_warnings(bench_simulate)
 add_executable(bench_motorcycle bench_motorcycle.cpp)
 target_link_libraries(bench_motorcycle PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_motorcycle)
+
+# The load estimators of chapter 2 (slope, driveline, mass), per sample.
+add_executable(bench_estimators bench_estimators.cpp)
+target_link_libraries(bench_estimators PRIVATE ridescope::engine benchmark::benchmark)
+ridescope_warnings(bench_estimators)
