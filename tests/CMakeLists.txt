@@ -5,6 +5,7 @@ add_subdirectory(engine)
 add_subdirectory(importers)
 if(NOT RIDESCOPE_SANITIZE)  # the whole simulator in a Debug build with sanitizers is slow
   add_subdirectory(simulation)
+  add_subdirectory(validation)
 endif()
 if(RIDESCOPE_BUILD_GUI)
   add_subdirectory(widgets)

@@ -1,0 +1,4 @@
+# Validation of the load estimators against simulated rides with ground truth
+# (Figures 2.9–2.11 of the thesis).
+ridescope_gtest(test_validation_loads SOURCES test_loads_validation.cpp LIBS ridescope::importers)
+ridescope_gtest(test_validation_wheel_forces SOURCES test_wheel_forces_validation.cpp LIBS ridescope::importers)
