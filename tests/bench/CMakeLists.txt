@@ -34,3 +34,8 @@ ridescope_warnings(bench_motorcycle)
 add_executable(bench_estimators bench_estimators.cpp)
 target_link_libraries(bench_estimators PRIVATE ridescope::engine benchmark::benchmark)
 ridescope_warnings(bench_estimators)
+
+# The wheel force chain (preprocessor and eq. 2.38–2.55), per sample.
+add_executable(bench_wheel_forces bench_wheel_forces.cpp)
+target_link_libraries(bench_wheel_forces PRIVATE ridescope::engine benchmark::benchmark)
+ridescope_warnings(bench_wheel_forces)
