@@ -39,3 +39,8 @@ ridescope_warnings(bench_estimators)
 add_executable(bench_wheel_forces bench_wheel_forces.cpp)
 target_link_libraries(bench_wheel_forces PRIVATE ridescope::engine benchmark::benchmark)
 ridescope_warnings(bench_wheel_forces)
+
+# Rainflow counting into a 100-bin from-to matrix, one sample at a time and as a batch.
+add_executable(bench_rainflow bench_rainflow.cpp)
+target_link_libraries(bench_rainflow PRIVATE ridescope::engine benchmark::benchmark)
+ridescope_warnings(bench_rainflow)

@@ -32,56 +32,6 @@ TurningPointDetector::TurningPointDetector(double hysteresis) : hysteresis_(hyst
   }
 }
 
-bool TurningPointDetector::push(double sample, double& point) {
-  switch (state_) {
-    case State::kRising:
-      if (sample > extreme_) {
-        extreme_ = sample;
-      } else if (sample < extreme_ && extreme_ - sample >= hysteresis_) {
-        point = extreme_;
-        extreme_ = sample;
-        state_ = State::kFalling;
-        return true;
-      }
-      return false;
-    case State::kFalling:
-      if (sample < extreme_) {
-        extreme_ = sample;
-      } else if (sample > extreme_ && sample - extreme_ >= hysteresis_) {
-        point = extreme_;
-        extreme_ = sample;
-        state_ = State::kRising;
-        return true;
-      }
-      return false;
-    case State::kSearching:
-      // Until the band of the samples so far spans the hysteresis, no direction is known.
-      if (sample < low_) {
-        low_ = sample;
-        if (high_ - low_ >= hysteresis_) {
-          point = high_;
-          extreme_ = sample;
-          state_ = State::kFalling;
-          return true;
-        }
-      } else if (sample > high_) {
-        high_ = sample;
-        if (high_ - low_ >= hysteresis_) {
-          point = low_;
-          extreme_ = sample;
-          state_ = State::kRising;
-          return true;
-        }
-      }
-      return false;
-    case State::kEmpty:
-      low_ = high_ = sample;
-      state_ = State::kSearching;
-      return false;
-  }
-  return false;
-}
-
 bool TurningPointDetector::pending(double& point) const {
   if (state_ != State::kRising && state_ != State::kFalling) return false;
   point = extreme_;
@@ -177,17 +127,11 @@ void RainflowCounter::addTurningPoint(double value) {
   for (std::size_t k = before; k < closed_.size(); ++k) matrix_.add(closed_[k]);
 }
 
-std::span<const Cycle> RainflowCounter::push(double sample) {
-  closed_.clear();
-  if (finished_) throw std::logic_error("rainflow: push() after finish()");
-  double point;
-  if (std::isfinite(sample) && detector_.push(sample, point)) addTurningPoint(point);
-  return closed_;
-}
+void RainflowCounter::pushedAfterFinish() { throw std::logic_error("rainflow: push() after finish()"); }
 
 std::span<const Cycle> RainflowCounter::push(std::span<const double> samples) {
   closed_.clear();
-  if (finished_) throw std::logic_error("rainflow: push() after finish()");
+  if (finished_) pushedAfterFinish();
   double point;
   for (const double sample : samples) {
     if (std::isfinite(sample) && detector_.push(sample, point)) addTurningPoint(point);

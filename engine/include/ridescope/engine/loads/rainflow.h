@@ -24,6 +24,7 @@
 // turning points, so a counter runs in fixed memory on an ECU. Non-finite samples (gaps)
 // are skipped.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -90,7 +91,7 @@ class TurningPointDetector {
  public:
   explicit TurningPointDetector(double hysteresis);
 
-  bool push(double sample, double& point);
+  bool push(double sample, double& point);  // inline below: it runs for every sample
   // The open extreme, if any (after the first move of at least the hysteresis).
   bool pending(double& point) const;
   double hysteresis() const { return hysteresis_; }
@@ -198,7 +199,7 @@ class RainflowCounter {
   RainflowCounter(const BinGrid& grid, double hysteresis);
   explicit RainflowCounter(const RainflowConfig& config);
 
-  std::span<const Cycle> push(double sample);
+  std::span<const Cycle> push(double sample);                     // inline below
   std::span<const Cycle> push(std::span<const double> samples);  // all loops these close
   const std::vector<TurningPoint>& finish();
 
@@ -213,6 +214,7 @@ class RainflowCounter {
 
  private:
   void addTurningPoint(double value);
+  [[noreturn]] static void pushedAfterFinish();
 
   TurningPointDetector detector_;
   FromToMatrix matrix_;
@@ -242,5 +244,65 @@ struct RainflowResult {
 
 // A whole history at once, through a RainflowCounter.
 RainflowResult rainflow(std::span<const double> samples, const RainflowConfig& config);
+
+// ---- inline: the per-sample path ----
+
+inline bool TurningPointDetector::push(double sample, double& point) {
+  switch (state_) {
+    case State::kRising:
+      if (sample > extreme_) {
+        extreme_ = sample;
+      } else if (sample < extreme_ && extreme_ - sample >= hysteresis_) {
+        point = extreme_;
+        extreme_ = sample;
+        state_ = State::kFalling;
+        return true;
+      }
+      return false;
+    case State::kFalling:
+      if (sample < extreme_) {
+        extreme_ = sample;
+      } else if (sample > extreme_ && sample - extreme_ >= hysteresis_) {
+        point = extreme_;
+        extreme_ = sample;
+        state_ = State::kRising;
+        return true;
+      }
+      return false;
+    case State::kSearching:
+      // Until the band of the samples so far spans the hysteresis, no direction is known.
+      if (sample < low_) {
+        low_ = sample;
+        if (high_ - low_ >= hysteresis_) {
+          point = high_;
+          extreme_ = sample;
+          state_ = State::kFalling;
+          return true;
+        }
+      } else if (sample > high_) {
+        high_ = sample;
+        if (high_ - low_ >= hysteresis_) {
+          point = low_;
+          extreme_ = sample;
+          state_ = State::kRising;
+          return true;
+        }
+      }
+      return false;
+    case State::kEmpty:
+      low_ = high_ = sample;
+      state_ = State::kSearching;
+      return false;
+  }
+  return false;
+}
+
+inline std::span<const Cycle> RainflowCounter::push(double sample) {
+  closed_.clear();
+  if (finished_) pushedAfterFinish();
+  double point;
+  if (std::isfinite(sample) && detector_.push(sample, point)) addTurningPoint(point);
+  return closed_;
+}
 
 }  // namespace ridescope::loads
