@@ -234,10 +234,11 @@ TEST_F(WheelForceValidation, EstimatesLieOnTheInputTimeBase) {
 // pitch rate ω_y of Table 2.1: 144 N); the noise of s̈ from the 0.1 mm travel sensor twice
 // differentiated (≈ 100 N RMS at the rear), which a low-pass on s̈ cannot remove without
 // removing the truth's content above 20 Hz too. F_X follows the truth closely (RMS 5 N and
-// 35 N) but the estimate is the more damaging one on both wheels: not yet explained; the
-// suspects are the unfiltered ω̇ of eq. 2.55 and 2.14 (ABS quantisation differentiated), the
-// rotational mass of eq. 2.14 while the simulator's clutch slips (below 1800 1/min it
-// decouples I_e) and the brake smoothing near standstill.
+// 35 N) but the estimate is the more damaging one on both wheels. The largest differences
+// are short spikes of the wheel-dynamics parts, which take the unfiltered ω̇ of the ABS
+// speeds (Table 2.1): +98 N on the front where the truth is −17 N, −433 N on the rear
+// against −239 N while braking in third gear (the rotational mass of eq. 2.14 with the
+// engine's inertia, which the simulator's slipping clutch decouples below 1800 1/min).
 constexpr const char* kGap =
     "acceptance not met yet: d_truth/d_est = 1.00 (FYZ_ft), 1.65 (FYZ_rr), 0.65 (FX_ft), 0.64 (FX_rr); "
     "product acceptance [0.90, 1.10]";
