@@ -17,6 +17,7 @@ std::vector<std::string> seriesColumns(const AnalysisResult& result) {
 void writeSeriesCsv(QIODevice& out, const AnalysisResult& result) {
   std::vector<CsvColumn> columns;
   for (const std::string& n : seriesColumns(result)) columns.push_back({n, *result.series.column(n)});
+  for (const EstimatedSeries& e : result.estimates) columns.push_back({e.name, e.values});
   writeCsvTable(out, result.series.t_s, columns);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // `series.csv` (profile.md): one row per sample of the analysis time base, `t` first, then
-// the canonical input channels the analysis used, in SI units. A gap is an empty cell.
+// the canonical input channels the analysis used, in SI units, then the estimates
+// (slope_est, mass_est, the wheel forces). A gap is an empty cell.
 
 #include "ridescope/engine/analysis.h"
 

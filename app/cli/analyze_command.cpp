@@ -6,6 +6,7 @@
 #include "importers/profile_json.h"
 #include "importers/ride_loader.h"
 #include "importers/series_csv.h"
+#include "importers/vehicle_file.h"
 #include "ridescope/engine/analysis.h"
 
 #include <QDir>
@@ -17,7 +18,7 @@ namespace {
 const QStringList kWrittenFormats{QStringLiteral("json"), QStringLiteral("csv")};
 const QStringList kLaterFormats{QStringLiteral("html"), QStringLiteral("pdf")};
 const QStringList kLaterOptions{QStringLiteral("--gps"), QStringLiteral("--gps-offset"), QStringLiteral("--dbc"),
-                                QStringLiteral("--vehicle"), QStringLiteral("--model")};
+                                QStringLiteral("--model")};
 }  // namespace
 
 int analyzeCommand(const Context& ctx) {
@@ -57,9 +58,15 @@ int analyzeCommand(const Context& ctx) {
     ctx.streams.err << ": " << w.message << '\n';
   }
 
+  AnalysisOptions options;
+  try {
+    options.vehicle = loadVehicle(a.value(QStringLiteral("--vehicle"), QStringLiteral("reference")).toStdString());
+  } catch (const ImportError& e) {
+    return ctx.fail(kExitBadInput, QString::fromStdString(e.what()));
+  }
   AnalysisResult result;
   try {
-    result = analyzeRide(loaded.ride, {}, ctx.progress(QStringLiteral("analysing")));
+    result = analyzeRide(loaded.ride, options, ctx.progress(QStringLiteral("analysing")));
   } catch (const AnalysisCanceled&) {
     return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
   } catch (const MissingChannels& e) {
@@ -68,7 +75,8 @@ int analyzeCommand(const Context& ctx) {
 
   const QString out_dir = a.value(QStringLiteral("--out"));
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
-  const ProfileContext context{softwareVersion(), QString::fromStdString(loaded.ride.metadata.vehicle),
+  for (const std::string& note : result.notes) ctx.streams.err << "ridescope: note: " << note << '\n';
+  const ProfileContext context{softwareVersion(), QString::fromStdString(options.vehicle->name),
                                QString::fromStdString(loaded.ride.metadata.source_sha256)};
   QJsonArray written;
   try {

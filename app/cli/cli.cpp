@@ -22,11 +22,12 @@ QSet<QString> names(std::initializer_list<const char*> list) {
 
 std::vector<Command> makeCommands() {
   return {
-      {"analyze", "ridescope analyze RIDE --out DIR [--format json,csv] [--json]",
+      {"analyze", "ridescope analyze RIDE [--vehicle FILE] --out DIR [--format json,csv] [--json]",
        "Runs the full analysis of one ride log and writes DIR/profile.json (the usage profile)\n"
        "and DIR/series.csv (t and the canonical channels on the 100 Hz analysis time base).\n"
-       "RIDE is a CSV ride log (channels.md). --format chooses the outputs (default: all\n"
-       "that this version writes: json,csv).",
+       "RIDE is a CSV ride log (channels.md). --vehicle names a vehicle file or preset\n"
+       "(default: reference). --format chooses the outputs (default: all that this\n"
+       "version writes: json,csv).",
        {names({"--out", "--format", "--gps", "--gps-offset", "--dbc", "--vehicle", "--model"}), {}},
        analyzeCommand},
       {"convert", "ridescope convert FILE --out FILE.csv|.mat|.rsp", "", {}, {}},

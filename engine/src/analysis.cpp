@@ -1,19 +1,123 @@
 #include "ridescope/engine/analysis.h"
 
-#include <array>
+#include <cmath>
+#include <limits>
 #include <string_view>
 
 namespace ridescope {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
   return out;
 }
+
+// The customer load estimation of chapter 2 over the analysis series: the online chain of
+// loads_chain.h fed sample by sample, its delayed wheel forces put back on the input time
+// base (profile.md: estimates aligned to the input samples).
+void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, const loads::LoadsConfig& config,
+                   const AnalysisProgress& progress) {
+  const SampledRide& series = result.series;
+  std::array<const std::vector<double>*, kLoadsChannels.size()> in{};
+  std::vector<std::string> missing;
+  for (std::size_t c = 0; c < kLoadsChannels.size(); ++c) {
+    in[c] = series.column(kLoadsChannels[c]);
+    if (!in[c]) missing.emplace_back(kLoadsChannels[c]);
+  }
+  if (!missing.empty()) {
+    result.notes.push_back("mass, slope and wheel forces not estimated: missing channel(s) " + joined(missing));
+    return;
+  }
+  const std::vector<double>* n_engine = series.column("n_engine");
+  const std::size_t n = series.size();
+  enum { V, AX, AZ, ROLL, ROLL_RATE, YAW, SFT, SRR, PFT, PRR, TE, GEAR, OFT, ORR };
+
+  std::vector<double> slope(n, kNaN), mass(n, kNaN);
+  std::array<std::vector<double>, 8> force;
+  for (auto& f : force) f.assign(n, kNaN);
+  auto store = [&force](const loads::WheelForces& f) {
+    const auto k = static_cast<std::size_t>(f.index);
+    if (k >= force[0].size()) return;
+    force[0][k] = f.front.Fx_N;
+    force[1][k] = f.rear.Fx_N;
+    force[2][k] = f.front.Fy_N;
+    force[3][k] = f.rear.Fy_N;
+    force[4][k] = f.front.Fz_N;
+    force[5][k] = f.rear.Fz_N;
+    force[6][k] = f.front.Fyz_N;
+    force[7][k] = f.rear.Fyz_N;
+  };
+
+  loads::LoadsChain chain(vehicle, series.rate_hz, config);
+  loads::LoadsInput input;
+  input.dt_s = 1.0 / series.rate_hz;
+  for (std::size_t k = 0; k < n; ++k) {
+    auto at = [&in, k](int c) { return (*in[static_cast<std::size_t>(c)])[k]; };
+    // A gap in any input holds the previous sample: the chain runs on, as on a vehicle
+    // whose bus lost a frame, and the estimate at the gap is marked missing.
+    bool gap = false;
+    for (std::size_t c = 0; c < kLoadsChannels.size(); ++c) gap = gap || !std::isfinite((*in[c])[k]);
+    if (!gap) {
+      loads::OnboardSample& s = input.onboard;
+      s.v_mps = at(V);
+      s.ax_mps2 = at(AX);
+      s.az_mps2 = at(AZ);
+      s.roll_rad = at(ROLL);
+      s.roll_rate_radps = at(ROLL_RATE);
+      s.s_ft_m = at(SFT);
+      s.s_rr_m = at(SRR);
+      s.p_ft_Pa = at(PFT);
+      s.p_rr_Pa = at(PRR);
+      s.Te_Nm = at(TE);
+      s.gear = static_cast<int>(std::lround(at(GEAR)));
+      s.omega_ft_radps = at(OFT);
+      s.omega_rr_radps = at(ORR);
+      input.yaw_rate_radps = at(YAW);
+      input.engine_speed_rpm = n_engine && std::isfinite((*n_engine)[k]) ? (*n_engine)[k] : -1.0;
+    }
+    const loads::LoadsOutput out = chain.push(input);
+    if (!gap) {
+      slope[k] = out.slope.slope_rad;
+      mass[k] = out.mass_kg;
+    }
+    if (out.forces) store(*out.forces);
+    if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
+      throw AnalysisCanceled();
+    }
+  }
+  for (const loads::WheelForces& f : chain.finish()) store(f);
+
+  result.mass = MassSummary{chain.mass().mass_kg(), chain.mass().converged(), chain.mass().valid_event_time_s()};
+  LoadsSummary summary;
+  summary.damage_exponent = config.damage_exponent;
+  for (std::size_t c = 0; c < loads::kLoadComponents; ++c) {
+    const auto component = static_cast<loads::LoadComponent>(c);
+    summary.components.emplace_back(loads::kLoadComponentNames[c]);
+    summary.pseudo_damage.push_back(chain.pseudoDamage(component));
+    summary.matrices.push_back(chain.matrix(component));
+  }
+  result.loads = std::move(summary);
+
+  result.estimates.push_back({"slope_est", "rad", std::move(slope)});
+  result.estimates.push_back({"mass_est", "kg", std::move(mass)});
+  const char* names[] = {"FX_ft", "FX_rr", "FY_ft", "FY_rr", "FZ_ft", "FZ_rr", "FYZ_ft", "FYZ_rr"};
+  for (std::size_t i = 0; i < force.size(); ++i) result.estimates.push_back({names[i], "N", std::move(force[i])});
+}
+
 }  // namespace
 
 MissingChannels::MissingChannels(std::vector<std::string> names)
     : std::runtime_error("missing channel(s) " + joined(names)), names_(std::move(names)) {}
+
+const EstimatedSeries* AnalysisResult::estimate(std::string_view name) const {
+  for (const EstimatedSeries& e : estimates) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
 
 AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, const AnalysisProgress& progress) {
   constexpr std::array<std::string_view, 1> kNeeded{"v"};
@@ -22,7 +126,7 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
 
   AnalysisResult result;
   result.series = resampleRide(ride, options.resample);
-  if (progress && !progress(0.5)) throw AnalysisCanceled();
+  if (progress && !progress(0.25)) throw AnalysisCanceled();
   result.distance_m = distanceTravelled_m(result.series.t_s, *result.series.column("v"));
 
   RideSummary& s = result.summary;
@@ -30,6 +134,8 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
   s.sample_rate_hz = result.series.rate_hz;
   s.duration_s = s.samples > 1 ? result.series.t_s.back() - result.series.t_s.front() : 0.0;
   s.distance_m = result.distance_m.empty() ? 0.0 : result.distance_m.back();
+
+  if (options.vehicle) estimateLoads(result, *options.vehicle, options.loads, progress);
   if (progress && !progress(1.0)) throw AnalysisCanceled();
   return result;
 }

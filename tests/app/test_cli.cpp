@@ -62,9 +62,50 @@ TEST(Analyze, WritesTheProfileOfTheRide) {
   EXPECT_DOUBLE_EQ(ride[QStringLiteral("sample_rate_hz")].toDouble(), 100.0);
   // The trapezoid of the file's v column, computed with Python's csv module: 763.3414 m.
   EXPECT_NEAR(ride[QStringLiteral("distance_m")].toDouble(), 763.3414, 1e-3);
-  // Sections of estimators this version does not have are absent, not faked.
+  // The log has no wheel speeds and no roll rate: the loads of chapter 2 cannot be
+  // estimated, and their sections are absent, as are those of estimators this version does
+  // not have; never faked.
   for (const char* key : {"mass", "hilliness", "curves", "roughness", "impacts", "loads"}) {
     EXPECT_FALSE(profile.contains(QLatin1String(key))) << key;
+  }
+}
+
+TEST(Analyze, NamesTheChannelsAMethodLacks) {
+  QTemporaryDir out;
+  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
+  ASSERT_EQ(r.status, 0);
+  EXPECT_TRUE(r.err.contains(QStringLiteral("'roll_rate', 'omega_ft', 'omega_rr'"))) << r.err.toStdString();
+}
+
+TEST(Analyze, ASimulatedRideGetsMassAndLoads) {
+  QTemporaryDir dir;
+  const QString scenario = writeFile(dir, QStringLiteral("s.json"), R"({"name": "loads", "seed": 4,
+    "segments": [{"length_m": 400, "road_class": "B", "speed_kmh": 50, "slope_pct": 3},
+                 {"length_m": 400, "road_class": "C", "speed_kmh": 40, "slope_pct": -3}]})");
+  ASSERT_EQ(ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
+  const CommandRun r = ridescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
+                                  QStringLiteral("--out"), dir.path()});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  const QJsonObject profile = readJson(dir.filePath(QStringLiteral("profile.json")));
+  // profile.md's keys.
+  const QJsonObject mass = profile[QStringLiteral("mass")].toObject();
+  for (const char* key : {"estimate_kg", "converged", "valid_event_time_s"}) EXPECT_TRUE(mass.contains(QLatin1String(key))) << key;
+  EXPECT_EQ(profile[QStringLiteral("software")][QStringLiteral("vehicle")].toString().isEmpty(), false);
+  const QJsonObject loads = profile[QStringLiteral("loads")].toObject();
+  EXPECT_DOUBLE_EQ(loads[QStringLiteral("damage_exponent")].toDouble(), 5.0);
+  for (const char* c : {"FX_ft", "FX_rr", "FYZ_ft", "FYZ_rr"}) {
+    EXPECT_GT(loads[QStringLiteral("pseudo_damage")][QLatin1String(c)].toDouble(), 0.0) << c;
+    const QJsonObject m = loads[QStringLiteral("rainflow")][QLatin1String(c)].toObject();
+    EXPECT_EQ(m[QStringLiteral("bins")].toInt(), 100) << c;  // Figure 2.15
+    EXPECT_EQ(m[QStringLiteral("from_to")].toArray().size(), 100) << c;
+    EXPECT_LT(m[QStringLiteral("lower_N")].toDouble(), m[QStringLiteral("upper_N")].toDouble());
+  }
+  // series.csv carries the estimates of profile.md.
+  QFile f(dir.filePath(QStringLiteral("series.csv")));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> header = f.readLine().trimmed().split(',');
+  for (const char* c : {"slope_est", "mass_est", "FX_ft", "FX_rr", "FY_ft", "FY_rr", "FZ_ft", "FZ_rr", "FYZ_ft", "FYZ_rr"}) {
+    EXPECT_TRUE(header.contains(c)) << c;
   }
 }
 

@@ -25,11 +25,6 @@ add_executable(bench_simulate bench_simulate.cpp)
 target_link_libraries(bench_simulate PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_simulate)
 
-# One step of the simulator's motorcycle.
-add_executable(bench_motorcycle bench_motorcycle.cpp)
-target_link_libraries(bench_motorcycle PRIVATE ridescope::importers benchmark::benchmark)
-ridescope_warnings(bench_motorcycle)
-
 # The load estimators of chapter 2 (slope, driveline, mass), per sample.
 add_executable(bench_estimators bench_estimators.cpp)
 target_link_libraries(bench_estimators PRIVATE ridescope::engine benchmark::benchmark)
@@ -39,6 +34,11 @@ ridescope_warnings(bench_estimators)
 add_executable(bench_wheel_forces bench_wheel_forces.cpp)
 target_link_libraries(bench_wheel_forces PRIVATE ridescope::engine benchmark::benchmark)
 ridescope_warnings(bench_wheel_forces)
+
+# One step of the simulator's motorcycle.
+add_executable(bench_motorcycle bench_motorcycle.cpp)
+target_link_libraries(bench_motorcycle PRIVATE ridescope::importers benchmark::benchmark)
+ridescope_warnings(bench_motorcycle)
 
 # Rainflow counting into a 100-bin from-to matrix, one sample at a time and as a batch.
 add_executable(bench_rainflow bench_rainflow.cpp)

@@ -19,7 +19,8 @@
 //  - rider.accel_mps2, rider.brake_mps2 > 0; rider.max_roll_deg in (margin + 1, 80) deg;
 //  - segments[i].speed_kmh > 0; a pair must not demand more than accel_mps2 (speeding
 //    up) or brake_mps2 (slowing down): |v1^2 - v0^2| / (2 L) <= limit;
-//  - segments[i].slope_pct: |grade| <= 30 % (traction of a road tyre on a steep road);
+//  - segments[i].slope_pct: |grade| <= 40 % (a rider's limit; the thesis' proving ground
+//    of Figure 2.9 has 32 %; traction is checked by the simulator on top);
 //  - segments[i].curves[j].radius_m: the arc's limit sqrt(g R tan(phi_lim)) >= 10 km/h;
 //  - stops[k].at_m on the route, stops[k].duration_s >= 0;
 //    obstacles[k].speed_kmh > 0 where given.
@@ -60,7 +61,7 @@ struct SpeedPlanOptions {
   double grid_m = 0.5;
   double roll_margin_deg = 5.0;
   double min_curve_speed_mps = 10.0 / 3.6;
-  double max_grade = 0.30;
+  double max_grade = 0.40;
   double obstacle_lead_m = 2.0;
   double obstacle_trail_m = 3.0;
 };
