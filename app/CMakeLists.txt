@@ -15,6 +15,7 @@ add_library(ridescope_app STATIC
   cli/analyze_command.cpp
   cli/plot_command.cpp
   cli/simulate_command.cpp
+  cli/rainflow_command.cpp
 )
 add_library(ridescope::app ALIAS ridescope_app)
 target_include_directories(ridescope_app PUBLIC ${PROJECT_SOURCE_DIR})

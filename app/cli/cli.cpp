@@ -43,7 +43,14 @@ std::vector<Command> makeCommands() {
        {names({"--out"}), {}},
        simulateCommand},
       {"validate", "ridescope validate [loads|road|impacts|all] --out DIR", "", {}, {}},
-      {"rainflow", "ridescope rainflow FILE --column NAME [--bins N]", "", {}, {}},
+      {"rainflow", "ridescope rainflow FILE --column NAME [--bins N]",
+       "Four-point rainflow counting (Clormann and Seeger, thesis section 2.3.5) of one column\n"
+       "of a CSV file: a ride log, or a single series with a header row, counted in file order.\n"
+       "The column's range is cut into N equidistant bins (default 100, Figure 2.15); reversals\n"
+       "smaller than one bin are discarded. Prints the closed cycles, the residue and the\n"
+       "from-to matrix, which also holds the residue closed by repeating it once (DIN 45667).",
+       {names({"--column", "--bins"}), {}},
+       rainflowCommand},
       {"roadgen", "ridescope roadgen --class A..H --length M [--dx M] [--seed N] --out FILE", "", {}, {}},
       {"roadclass", "ridescope roadclass PROFILE [--lateral M]", "", {}, {}},
       {"train", "ridescope train LABELS --out MODEL.json [--classifier NAME]", "", {}, {}},

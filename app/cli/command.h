@@ -42,5 +42,6 @@ const std::vector<Command>& commands();
 int analyzeCommand(const Context& ctx);
 int plotCommand(const Context& ctx);
 int simulateCommand(const Context& ctx);
+int rainflowCommand(const Context& ctx);
 
 }  // namespace ridescope::cli
