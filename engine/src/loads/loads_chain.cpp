@@ -3,6 +3,8 @@
 namespace ridescope::loads {
 namespace {
 
+constexpr double kNominalRider_kg = 85.0;
+
 RainflowCounter counterFor(std::size_t bins, double lower, double upper) {
   const BinGrid grid(bins, lower, upper);
   return RainflowCounter(grid, grid.width());  // hysteresis: one bin (section 2.4.3)
@@ -12,7 +14,10 @@ RainflowCounter counterFor(std::size_t bins, double lower, double upper) {
 
 LoadsChain::LoadsChain(const VehicleParameters& vehicle, double sample_rate_hz, const LoadsConfig& config)
     : config_(config),
-      slope_(withPitchCompliance(config.slope, vehicle, vehicle.initial_mass_kg)),
+      // The pitch on the springs is corrected for the vehicle with a rider of kNominalRider_kg:
+      // the mass estimate is not known yet when the slope is needed (section 2.3.6 runs the
+      // slope estimator first).
+      slope_(withPitchCompliance(config.slope, vehicle, vehicle.vehicleMass_kg() + kNominalRider_kg)),
       driveline_(vehicle, config.driveline),
       mass_(vehicle, config.mass),
       forces_(vehicle, sample_rate_hz, config.preprocessing, config.forces),
