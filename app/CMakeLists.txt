@@ -5,6 +5,7 @@ add_library(ridescope_app STATIC
   task.cpp
   load_ride_task.cpp
   simulate_task.cpp
+  analyze_task.cpp
   ride_controller.cpp
   settings.cpp
   translations.cpp

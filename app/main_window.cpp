@@ -117,6 +117,14 @@ void MainWindow::createActions() {
     connect(a, &QAction::triggered, this, [this, code] { setLanguage(code); });
   }
 
+  QMenu* ride = menuBar()->addMenu(tr("&Ride"));
+  QAction* estimate = ride->addAction(tr("&Estimate customer loads"), this, [this] {
+    if (active_ride_) controller_->analyze(active_ride_);
+  });
+  estimate->setShortcut(Qt::CTRL | Qt::Key_E);
+  estimate->setToolTip(tr("Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride "
+                          "with its estimates"));
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ridescope"), this, [this] {
     QMessageBox::about(this, tr("About ridescope"),
@@ -168,7 +176,8 @@ void MainWindow::onRideOpened(int id) {
   active_ride_ = id;
   const OpenRide* ride = rides_->find(id);
   if (!ride) return;
-  if (plots_->plotCount() == 0) {
+  // An empty plot area, or a ride that comes with estimates, gets its default plots.
+  if (plots_->plotCount() == 0 || ride->ride->has("slope_est")) {
     plots_->applyLayout(defaultLayout(*ride->ride), id);
     plots_->fitAll();
   }

@@ -1,5 +1,6 @@
 #include "app/ride_controller.h"
 
+#include "app/analyze_task.h"
 #include "app/load_ride_task.h"
 #include "app/settings.h"
 #include "app/simulate_task.h"
@@ -29,6 +30,13 @@ void RideController::openSampleRide() {
   } catch (const ImportError& e) {
     Q_EMIT openFailed(path, QString::fromStdString(e.what()));
   }
+}
+
+void RideController::analyze(int id, const QString& vehicle) {
+  const OpenRide* open = rides_->find(id);
+  if (!open) return;
+  auto* task = new AnalyzeTask(open->ride, open->name, vehicle);
+  run(task, tr("%1 (estimated)").arg(open->name), [task] { return task->ride(); });
 }
 
 void RideController::cancelAll() {

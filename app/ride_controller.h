@@ -30,6 +30,9 @@ class RideController : public QObject {
   void simulate(const sim::Scenario& scenario, const QString& scenario_dir);
   // The bundled sample ride (importers/resources.h), simulated from its scenario.
   void openSampleRide();
+  // Estimates the customer loads of open ride `id` (chapter 2) with `vehicle` in a worker
+  // thread and opens the ride with its estimates as a ride of its own.
+  void analyze(int id, const QString& vehicle = QStringLiteral("reference"));
   void cancelAll();
   int running() const { return static_cast<int>(tasks_.size()); }
   RideCollection* rides() const { return rides_; }

@@ -45,6 +45,17 @@
     </message>
 </context>
 <context>
+    <name>ridescope::AnalyzeTask</name>
+    <message>
+        <source>Analysing %1</source>
+        <translation>%1 wird ausgewertet</translation>
+    </message>
+    <message>
+        <source>nothing could be estimated</source>
+        <translation>nichts konnte geschätzt werden</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::ChannelBrowser</name>
     <message>
         <source>Channel</source>
@@ -263,6 +274,18 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>&amp;New virtual ride…</source>
         <translation>&amp;Neue virtuelle Fahrt…</translation>
     </message>
+    <message>
+        <source>&amp;Ride</source>
+        <translation>&amp;Fahrt</translation>
+    </message>
+    <message>
+        <source>&amp;Estimate customer loads</source>
+        <translation>Kundenlasten &amp;schätzen</translation>
+    </message>
+    <message>
+        <source>Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride with its estimates</source>
+        <translation>Fahrbahnsteigung, Masse und Radkräfte der aktiven Fahrt (Kapitel 2), geöffnet als Fahrt mit ihren Schätzwerten</translation>
+    </message>
 </context>
 <context>
     <name>ridescope::PlotArea</name>
@@ -360,6 +383,13 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>%1 %4 to %2 %4 (%3 %4)</source>
         <translation>%1 %4 bis %2 %4 (%3 %4)</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RideController</name>
+    <message>
+        <source>%1 (estimated)</source>
+        <translation>%1 (geschätzt)</translation>
     </message>
 </context>
 <context>

@@ -45,6 +45,17 @@
     </message>
 </context>
 <context>
+    <name>ridescope::AnalyzeTask</name>
+    <message>
+        <source>Analysing %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nothing could be estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::ChannelBrowser</name>
     <message>
         <source>Channel</source>
@@ -264,6 +275,18 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>&amp;New virtual ride…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>&amp;Ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Estimate customer loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride with its estimates</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::PlotArea</name>
@@ -360,6 +383,13 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>%1 %4 to %2 %4 (%3 %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RideController</name>
+    <message>
+        <source>%1 (estimated)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

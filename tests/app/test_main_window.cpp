@@ -5,6 +5,7 @@
 #include "app/main_window.h"
 #include "app/ride_controller.h"
 #include "app/settings.h"
+#include "importers/scenario_file.h"
 #include "widgets/channel_browser.h"
 #include "widgets/plot_area.h"
 #include "widgets/qcustomplot_include.h"
@@ -235,4 +236,47 @@ TEST(MainWindow, NewVirtualRideIsSimulatedAndOpened) {
   ASSERT_NE(ride, nullptr);
   EXPECT_EQ(ride->name, QStringLiteral("short virtual ride"));
   EXPECT_TRUE(ride->ride->has("true_Fz_ft"));
+}
+
+TEST(MainWindow, EstimatedLoadsOpenBesideTheirTruth) {
+  MainWindow window;
+  window.show();
+  QSignalSpy opened(window.rideController(), &RideController::rideOpened);
+  sim::Scenario scenario = loadScenario(RIDESCOPE_SOURCE_DIR "/resources/scenarios/sample_ride.json");
+  scenario.name = "short";
+  scenario.segments.resize(2);
+  scenario.obstacles.clear();
+  scenario.stops.clear();
+  window.rideController()->simulate(scenario, {});
+  ASSERT_TRUE(opened.wait(60'000));
+  const int simulated = opened.takeFirst().at(0).toInt();
+  window.rideController()->analyze(simulated);
+  ASSERT_TRUE(opened.wait(60'000));
+  const OpenRide* estimated = window.rides()->find(opened.takeFirst().at(0).toInt());
+  ASSERT_NE(estimated, nullptr);
+  EXPECT_EQ(estimated->name, QStringLiteral("short (estimated)"));
+  for (const char* name : {"slope_est", "mass_est", "FX_ft", "FYZ_rr"}) {
+    ASSERT_TRUE(estimated->ride->has(name)) << name;
+    EXPECT_EQ(estimated->ride->find(name)->group(), ChannelGroup::Derived) << name;
+  }
+  // Each estimate is plotted with its truth.
+  PlotArea* plots = window.plotArea();
+  ASSERT_GE(plots->plotCount(), 3);
+  EXPECT_EQ(plots->traces(1).value(0).channel, QStringLiteral("slope_est"));
+  EXPECT_EQ(plots->traces(1).value(1).channel, QStringLiteral("true_slope"));
+  // The estimated slope follows the simulator's truth within the 1 percentage point of the
+  // proving ground (Figure 2.9) while the motorcycle rides.
+  const auto est = estimated->ride->find("slope_est")->values();
+  const auto truth = estimated->ride->find("true_slope")->values();
+  const auto v = estimated->ride->find("v")->values();
+  ASSERT_EQ(est.size(), truth.size());
+  double error = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < est.size(); ++k) {
+    if (v[k] < 5.0 || !std::isfinite(est[k])) continue;
+    error += std::abs(est[k] - truth[k]);
+    ++n;
+  }
+  ASSERT_GT(n, 1000);
+  EXPECT_LT(error / n, 0.01);
 }

@@ -1,0 +1,48 @@
+#include "app/analyze_task.h"
+
+#include "importers/import_error.h"
+#include "importers/vehicle_file.h"
+
+namespace ridescope {
+
+Ride withEstimates(const Ride& ride, const AnalysisResult& result) {
+  Ride out;
+  out.metadata = ride.metadata;
+  out.annotations = ride.annotations;
+  for (const Channel& c : ride.channels()) out.addChannel(c);
+  const TimeBase base = std::make_shared<const SampleVector>(toSamples(result.series.t_s));
+  for (const EstimatedSeries& e : result.estimates) {
+    if (out.has(e.name)) continue;  // a ride analysed before keeps its first estimates
+    out.addChannel(Channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived, Interpolation::Linear));
+  }
+  return out;
+}
+
+AnalyzeTask::AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle, QObject* parent)
+    : Task(tr("Analysing %1").arg(name), parent), input_(std::move(ride)), vehicle_(std::move(vehicle)) {}
+
+bool AnalyzeTask::run(QString& error) {
+  try {
+    AnalysisOptions options;
+    options.vehicle = loadVehicle(vehicle_.toStdString());
+    const AnalysisResult result =
+        analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
+    notes_ = result.notes;
+    if (result.estimates.empty()) {
+      error = notes_.empty() ? tr("nothing could be estimated") : QString::fromStdString(notes_.front());
+      return false;
+    }
+    result_ = std::make_shared<const Ride>(withEstimates(*input_, result));
+    return true;
+  } catch (const AnalysisCanceled&) {
+    return false;
+  } catch (const MissingChannels& e) {
+    error = QString::fromStdString(e.what());
+    return false;
+  } catch (const ImportError& e) {
+    error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+}  // namespace ridescope
