@@ -279,4 +279,9 @@ TEST(MainWindow, EstimatedLoadsOpenBesideTheirTruth) {
   }
   ASSERT_GT(n, 1000);
   EXPECT_LT(error / n, 0.01);
+  window.resize(1600, 1000);
+  QTest::qWait(200);  // let the queued replot paint
+  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
+  QDir().mkpath(dir);
+  EXPECT_TRUE(window.grab().save(dir + QStringLiteral("/estimated_loads.png")));
 }
