@@ -32,7 +32,12 @@ if [ "$mode" = run ]; then
   echo "No display: simulating the sample ride and analysing it headless into out/sample"
   build/default/app/ridescope simulate resources/scenarios/sample_ride.json --out out/sample
   build/default/app/ridescope analyze out/sample/ride.csv --out out/sample
-  exec cat out/sample/profile.json
+  # The profile without its 100 × 100 rainflow matrices, which stay in the file.
+  exec python3 -c 'import json, sys
+p = json.load(open(sys.argv[1]))
+for m in p.get("loads", {}).get("rainflow", {}).values():
+    m["from_to"] = "(%d x %d in the file)" % (m["bins"], m["bins"])
+print(json.dumps(p, indent=1))' out/sample/profile.json
 fi
 
 ctest --preset default -j "$jobs"
