@@ -32,7 +32,7 @@ ridescope_warnings(bench_estimators)
 
 # The wheel force chain (preprocessor and eq. 2.38–2.55), per sample.
 add_executable(bench_wheel_forces bench_wheel_forces.cpp)
-target_link_libraries(bench_wheel_forces PRIVATE ridescope::engine benchmark::benchmark)
+target_link_libraries(bench_wheel_forces PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_wheel_forces)
 
 # One step of the simulator's motorcycle.

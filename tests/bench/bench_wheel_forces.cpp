@@ -2,6 +2,7 @@
 // filters at f_c = 6 Hz, 100 Hz, differentiators, the signal buffer) and the wheel force
 // model of eq. 2.38–2.55, on a synthetic ride signal.
 
+#include "importers/vehicle_file.h"
 #include "ridescope/engine/loads/wheel_forces.h"
 
 #include <benchmark/benchmark.h>
@@ -11,35 +12,7 @@
 
 namespace {
 
-ridescope::VehicleParameters benchVehicle() {
-  ridescope::VehicleParameters v;
-  v.sprung_mass_kg = 283;
-  v.unladen_sprung_mass_kg = 187;
-  v.unsprung_mass_front_kg = 26;
-  v.unsprung_mass_rear_kg = 32;
-  v.roll_inertia_kgm2 = 40;
-  v.wheelbase_m = 1.5;
-  v.cog_to_rear_axle_m = 0.7;
-  v.cog_height_m = 0.6;
-  v.velocity_ratio_front = 0.55;
-  v.velocity_ratio_rear = 0.45;
-  v.wheel_radius_front_m = 0.32;
-  v.wheel_radius_rear_m = 0.31;
-  v.wheel_inertia_front_kgm2 = 0.6;
-  v.wheel_inertia_rear_kgm2 = 0.8;
-  v.gear_ratios = {4.235, 2.977, 2.251, 1.839, 1.638, 1.473};
-  v.final_drive_ratio = 2.91;
-  v.engine_inertia_kgm2 = 0.05;
-  v.transmission_inertia_kgm2 = 0.01;
-  v.final_drive_inertia_kgm2 = 0.02;
-  v.driveline_efficiency = 0.92;
-  v.drag_coefficient_kg_per_m = 0.35;
-  v.rolling_resistance = 0.015;
-  v.brake_coefficient_front_Nm_per_Pa = 4.2e-4;
-  v.brake_coefficient_rear_Nm_per_Pa = 1.1e-4;
-  v.crossover_frequency_hz = 6.0;
-  return v;
-}
+ridescope::VehicleParameters benchVehicle() { return ridescope::loadVehicle("reference"); }
 
 std::vector<ridescope::loads::OnboardSample> syntheticRide(std::size_t n) {
   std::vector<ridescope::loads::OnboardSample> ride(n);

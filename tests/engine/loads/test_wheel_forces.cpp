@@ -3,9 +3,11 @@
 // load transfer under braking and the cornering equilibrium.
 
 #include "ridescope/engine/loads/fir_filter.h"
+
 #include "ridescope/engine/loads/preprocessor.h"
 #include "ridescope/engine/loads/signal_buffer.h"
 #include "ridescope/engine/loads/wheel_forces.h"
+#include "../model/test_vehicle.h"
 
 #include <gtest/gtest.h>
 
@@ -22,38 +24,7 @@ constexpr double kG = WheelForceModel::kGravity;
 constexpr double kRate = 100.0;
 constexpr double kPi = std::numbers::pi;
 
-// The reference motorcycle's values that matter here (resources/vehicles/reference.json).
-VehicleParameters referenceLike() {
-  VehicleParameters v;
-  v.name = "test";
-  v.sprung_mass_kg = 283;
-  v.unladen_sprung_mass_kg = 187;
-  v.unsprung_mass_front_kg = 26;
-  v.unsprung_mass_rear_kg = 32;
-  v.roll_inertia_kgm2 = 40;
-  v.wheelbase_m = 1.5;
-  v.cog_to_rear_axle_m = 0.7;
-  v.cog_height_m = 0.6;
-  v.velocity_ratio_front = 0.55;
-  v.velocity_ratio_rear = 0.45;
-  v.wheel_radius_front_m = 0.32;
-  v.wheel_radius_rear_m = 0.31;
-  v.wheel_inertia_front_kgm2 = 0.6;
-  v.wheel_inertia_rear_kgm2 = 0.8;
-  v.gear_ratios = {4.235, 2.977, 2.251, 1.839, 1.638, 1.473};
-  v.final_drive_ratio = 2.91;
-  v.engine_inertia_kgm2 = 0.05;
-  v.transmission_inertia_kgm2 = 0.01;
-  v.final_drive_inertia_kgm2 = 0.02;
-  v.driveline_efficiency = 0.92;
-  v.drag_coefficient_kg_per_m = 0.35;
-  v.rolling_resistance = 0.015;
-  v.brake_coefficient_front_Nm_per_Pa = 4.2e-4;
-  v.brake_coefficient_rear_Nm_per_Pa = 1.1e-4;
-  v.crossover_frequency_hz = 6.0;
-  v.initial_mass_kg = 330;
-  return v;
-}
+VehicleParameters referenceLike() { return testing::referenceLikeVehicle(); }
 
 // Runs a constant sample through the chain until every filter has settled.
 WheelForces settled(const VehicleParameters& v, const OnboardSample& s) {

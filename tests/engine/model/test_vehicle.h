@@ -1,6 +1,6 @@
 #pragma once
 // The test motorcycle: Table 3.2 of the thesis plus plausible values for what it does not
-// print. Shared by the model and simulator tests.
+// print. Shared by the model, simulator and wheel-force tests.
 
 #include "ridescope/engine/vehicle.h"
 
@@ -41,6 +41,40 @@ inline VehicleParameters table32Vehicle() {
   v.brake_coefficient_rear_Nm_per_Pa = 4e-4;
   v.crossover_frequency_hz = 3.0;
   v.initial_mass_kg = 100.0;
+  return v;
+}
+
+// The values of the shipped reference preset (resources/vehicles/reference.json) that the
+// wheel-force chain reads, for engine tests that cannot read files.
+inline VehicleParameters referenceLikeVehicle() {
+  VehicleParameters v;
+  v.name = "test";
+  v.sprung_mass_kg = 283;
+  v.unladen_sprung_mass_kg = 187;
+  v.unsprung_mass_front_kg = 26;
+  v.unsprung_mass_rear_kg = 32;
+  v.roll_inertia_kgm2 = 40;
+  v.wheelbase_m = 1.5;
+  v.cog_to_rear_axle_m = 0.7;
+  v.cog_height_m = 0.6;
+  v.velocity_ratio_front = 0.55;
+  v.velocity_ratio_rear = 0.45;
+  v.wheel_radius_front_m = 0.32;
+  v.wheel_radius_rear_m = 0.31;
+  v.wheel_inertia_front_kgm2 = 0.6;
+  v.wheel_inertia_rear_kgm2 = 0.8;
+  v.gear_ratios = {4.235, 2.977, 2.251, 1.839, 1.638, 1.473};
+  v.final_drive_ratio = 2.91;
+  v.engine_inertia_kgm2 = 0.05;
+  v.transmission_inertia_kgm2 = 0.01;
+  v.final_drive_inertia_kgm2 = 0.02;
+  v.driveline_efficiency = 0.92;
+  v.drag_coefficient_kg_per_m = 0.35;
+  v.rolling_resistance = 0.015;
+  v.brake_coefficient_front_Nm_per_Pa = 4.2e-4;
+  v.brake_coefficient_rear_Nm_per_Pa = 1.1e-4;
+  v.crossover_frequency_hz = 6.0;
+  v.initial_mass_kg = 330;
   return v;
 }
 
