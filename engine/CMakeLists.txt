@@ -11,6 +11,8 @@ add_library(ridescope_engine
   src/road/profile_generator.cpp
   src/road/road_psd.cpp
   src/road/iri.cpp
+  src/road/curve_estimator.cpp
+  src/road/hilliness.cpp
   src/sample_vector.cpp
   src/vehicle.cpp
   src/sim/scenario.cpp
