@@ -2,3 +2,4 @@
 # (Figures 2.9–2.11 of the thesis).
 ridescope_gtest(test_validation_loads SOURCES test_loads_validation.cpp LIBS ridescope::importers)
 ridescope_gtest(test_validation_wheel_forces SOURCES test_wheel_forces_validation.cpp LIBS ridescope::importers)
+ridescope_gtest(test_validation_road SOURCES test_road_validation.cpp LIBS ridescope::importers)
