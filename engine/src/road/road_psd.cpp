@@ -96,46 +96,69 @@ std::mutex& fftwPlannerMutex() {
   return m;
 }
 
+Periodogram::Periodogram(std::size_t length, double tukey_r, bool detrend, std::size_t fft_size)
+    : length_(length), fft_size_(std::max(fft_size, length)), detrend_(detrend), window_(tukey(length, tukey_r)) {
+  if (length < 2) throw std::invalid_argument("Periodogram: need at least 2 samples");
+  if (fft_size_ > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw std::invalid_argument("Periodogram: record too long for one FFT");
+  }
+  double u = 0.0;
+  for (double v : window_) u += v * v;
+  u /= static_cast<double>(length);
+  scale_ = 1.0 / (static_cast<double>(length) * u);
+  plan_ = planCache().get(static_cast<int>(fft_size_));
+  in_ = static_cast<double*>(fftw_malloc(sizeof(double) * fft_size_));
+  out_ = fftw_malloc(sizeof(fftw_complex) * bins());
+  if (!in_ || !out_) {
+    fftw_free(in_);
+    fftw_free(out_);
+    throw std::bad_alloc();
+  }
+}
+
+Periodogram::~Periodogram() {
+  fftw_free(in_);
+  fftw_free(out_);
+}
+
+void Periodogram::compute(std::span<const double> record, double dx, std::span<double> out) {
+  if (record.size() != length_ || out.size() != bins()) {
+    throw std::invalid_argument("Periodogram: record or output of the wrong length");
+  }
+  std::span<double> x(in_, fft_size_);
+  std::copy(record.begin(), record.end(), x.begin());
+  if (detrend_) detrendLine(x.first(length_));
+  for (std::size_t k = 0; k < length_; ++k) x[k] *= window_[k];
+  std::fill(x.begin() + static_cast<std::ptrdiff_t>(length_), x.end(), 0.0);
+  auto* spectrum = static_cast<fftw_complex*>(out_);
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(plan_), in_, spectrum);
+  const std::size_t n = bins();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double re = spectrum[k][0], im = spectrum[k][1];
+    const bool single = k == 0 || (fft_size_ % 2 == 0 && k == n - 1);
+    out[k] = (single ? 1.0 : 2.0) * (re * re + im * im) * scale_ * dx;
+  }
+}
+
 Psd displacementPsd(std::span<const double> z, double dx_m, const PsdOptions& options) {
   if (!(dx_m > 0.0)) throw std::invalid_argument("displacementPsd: dx must be > 0");
   if (z.size() < 2) throw std::invalid_argument("displacementPsd: need at least 2 samples");
   const std::size_t seg =
       options.segment == 0 ? z.size() : std::min(options.segment, z.size());
-  const std::size_t nfft = std::max(options.fft_size, seg);
-  if (nfft > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw std::invalid_argument("displacementPsd: record too long for one FFT");
-  }
   const std::size_t hop = options.segment == 0 ? seg : std::max<std::size_t>(1, seg / 2);
-  const std::vector<double> w = tukey(seg, options.tukey_r);
-  double u = 0.0;
-  for (double v : w) u += v * v;
-  u /= static_cast<double>(seg);
+  Periodogram periodogram(seg, options.tukey_r, options.detrend, options.fft_size);
+  const std::size_t bins = periodogram.bins();
 
-  const std::size_t bins = nfft / 2 + 1;
   Psd psd;
-  psd.dn_cpm = 1.0 / (static_cast<double>(nfft) * dx_m);
+  psd.dn_cpm = 1.0 / (static_cast<double>(periodogram.fft_size()) * dx_m);
   psd.n_resolved_cpm = 1.0 / (static_cast<double>(seg) * dx_m);
   psd.n_cpm.resize(bins);
   psd.gd_m3.assign(bins, 0.0);
   for (std::size_t k = 0; k < bins; ++k) psd.n_cpm[k] = static_cast<double>(k) * psd.dn_cpm;
-
-  fftw_plan plan = planCache().get(static_cast<int>(nfft));
-  FftwBuffer<double> in(static_cast<double*>(fftw_malloc(sizeof(double) * nfft)));
-  FftwBuffer<fftw_complex> out(
-      static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * bins)));
-  const double scale = dx_m / (static_cast<double>(seg) * u);
+  std::vector<double> one(bins);
   for (std::size_t start = 0; start + seg <= z.size(); start += hop) {
-    std::span<double> x(in.get(), nfft);
-    std::copy_n(z.begin() + static_cast<std::ptrdiff_t>(start), seg, x.begin());
-    if (options.detrend) detrendLine(x.first(seg));
-    for (std::size_t k = 0; k < seg; ++k) x[k] *= w[k];
-    std::fill(x.begin() + static_cast<std::ptrdiff_t>(seg), x.end(), 0.0);
-    fftw_execute_dft_r2c(plan, in.get(), out.get());
-    for (std::size_t k = 0; k < bins; ++k) {
-      const double re = out[k][0], im = out[k][1];
-      const bool single = k == 0 || (nfft % 2 == 0 && k == bins - 1);
-      psd.gd_m3[k] += (single ? 1.0 : 2.0) * (re * re + im * im) * scale;
-    }
+    periodogram.compute(z.subspan(start, seg), dx_m, one);
+    for (std::size_t k = 0; k < bins; ++k) psd.gd_m3[k] += one[k];
     ++psd.segments;
   }
   for (double& g : psd.gd_m3) g /= static_cast<double>(psd.segments);
@@ -160,22 +183,31 @@ double classOctavePsd_m3(RoadClass c, std::size_t band) {
 }
 
 OctavePsd smoothOctaves(const Psd& psd, const OctaveOptions& options) {
+  // k = 0 is the mean, never used; zero-padded bins below the resolved frequency neither.
+  std::size_t first = 1;
+  while (first < psd.n_cpm.size() && psd.n_cpm[first] < psd.n_resolved_cpm * (1.0 - 1e-12)) ++first;
+  first = std::min(first, psd.n_cpm.size());
+  return smoothOctavePoints(std::span(psd.n_cpm).subspan(first), std::span(psd.gd_m3).subspan(first), options);
+}
+
+OctavePsd smoothOctavePoints(std::span<const double> n_cpm, std::span<const double> gd_m3,
+                             const OctaveOptions& options) {
   OctavePsd result;
   const auto& bands = octaveBands();
+  const std::size_t points = std::min(n_cpm.size(), gd_m3.size());
   double fitSum = 0.0;
   for (std::size_t b = 0; b < kOctaveCount; ++b) {
     const OctaveBand& band = bands[b];
     result.n_c_cpm[b] = band.n_c_cpm;
     double wsum = 0.0, gsum = 0.0;
-    for (std::size_t k = 1; k < psd.n_cpm.size(); ++k) {  // k = 0 is the mean, never used
-      const double n = psd.n_cpm[k];
-      if (n < psd.n_resolved_cpm * (1.0 - 1e-12)) continue;
-      if (n < band.n_lo_cpm || n >= band.n_hi_cpm) continue;
+    for (std::size_t k = 0; k < points; ++k) {
+      const double n = n_cpm[k];
+      if (!(n >= band.n_lo_cpm && n < band.n_hi_cpm) || !std::isfinite(gd_m3[k])) continue;
       // normalised Gaussian weight around n_c (section 3.5.5)
       const double t = std::log2(n / band.n_c_cpm) / options.sigma_octaves;
       const double wk = std::exp(-0.5 * t * t);
       wsum += wk;
-      gsum += wk * psd.gd_m3[k];
+      gsum += wk * gd_m3[k];
     }
     result.gd_m3[b] = wsum > 0.0 ? gsum / wsum : kNaN;
     result.used[b] = wsum > 0.0 && result.gd_m3[b] > 0.0 &&

@@ -60,6 +60,34 @@ struct Psd {
 
 Psd displacementPsd(std::span<const double> z, double dx_m, const PsdOptions& options = {});
 
+// The one-sided periodogram of one record of a fixed length, with its FFTW plan and
+// buffers made once: what displacementPsd does per segment, without allocating, for an
+// online estimator that transforms a window every second. G(k dn) for k = 0 .. m / 2,
+// dn = 1 / (m_fft dx), with the window's power U divided out (see displacementPsd); an FFT
+// longer than the record zero-pads it.
+class Periodogram {
+ public:
+  Periodogram(std::size_t length, double tukey_r = 0.05, bool detrend = true, std::size_t fft_size = 0);
+  ~Periodogram();
+  Periodogram(const Periodogram&) = delete;
+  Periodogram& operator=(const Periodogram&) = delete;
+
+  std::size_t length() const { return length_; }
+  std::size_t fft_size() const { return fft_size_; }
+  std::size_t bins() const { return fft_size_ / 2 + 1; }
+  // record.size() == length(), out.size() == bins(); dx the sample spacing (m or s).
+  void compute(std::span<const double> record, double dx, std::span<double> out);
+
+ private:
+  std::size_t length_, fft_size_;
+  bool detrend_;
+  std::vector<double> window_;
+  double scale_ = 0.0;  // 1 / (m U), m the record length
+  void* plan_ = nullptr;
+  double* in_ = nullptr;
+  void* out_ = nullptr;
+};
+
 inline constexpr std::size_t kOctaveCount = 10;
 struct OctaveBand {
   int exponent;       // EXP of Table 3.3
@@ -90,6 +118,10 @@ struct OctavePsd {
 };
 
 OctavePsd smoothOctaves(const Psd& psd, const OctaveOptions& options = {});
+// The same over any set of PSD points (n_i, G_i), in any order: several estimates of one
+// road (the front and the rear wheel's, section 4.4.1) smoothed into one spectrum.
+OctavePsd smoothOctavePoints(std::span<const double> n_cpm, std::span<const double> gd_m3,
+                             const OctaveOptions& options = {});
 
 // displacementPsd + smoothOctaves.
 OctavePsd estimatePsd(std::span<const double> z, double dx_m, const PsdOptions& psd = {},
