@@ -17,16 +17,18 @@ int hammingTapsForTransition(double transition_hz, double sample_rate_hz) {
 }
 
 std::vector<double> designWindowedSinc(FirType type, double cutoff_hz, double sample_rate_hz, int taps) {
-  if (taps < 1 || taps % 2 == 0) throw std::invalid_argument("FIR design: the number of taps must be odd and positive");
+  if (taps < 1 || (taps % 2 == 0 && type == FirType::HighPass)) {
+    throw std::invalid_argument("FIR design: the number of taps must be positive, and odd for a high-pass");
+  }
   if (!(sample_rate_hz > 0.0) || !(cutoff_hz > 0.0) || !(cutoff_hz < 0.5 * sample_rate_hz)) {
     throw std::invalid_argument("FIR design: the cut-off must lie in (0, f_s/2)");
   }
-  const int M = (taps - 1) / 2;
+  const double centre = 0.5 * (taps - 1);  // M, half-integer for even taps
   const double fn = 2.0 * cutoff_hz / sample_rate_hz;  // cut-off as a fraction of Nyquist
   std::vector<double> h(static_cast<std::size_t>(taps));
   double sum = 0.0;
   for (int n = 0; n < taps; ++n) {
-    const double k = n - M;
+    const double k = n - centre;
     const double x = std::numbers::pi * fn * k;
     const double sinc = k == 0 ? 1.0 : std::sin(x) / x;
     const double w = taps == 1 ? 1.0 : 0.54 - 0.46 * std::cos(2.0 * std::numbers::pi * n / (taps - 1));
@@ -36,8 +38,16 @@ std::vector<double> designWindowedSinc(FirType type, double cutoff_hz, double sa
   for (double& c : h) c /= sum;  // DC gain exactly 1
   if (type == FirType::HighPass) {
     for (double& c : h) c = -c;
-    h[static_cast<std::size_t>(M)] += 1.0;  // δ[n − M] − h_lp[n]
+    h[static_cast<std::size_t>((taps - 1) / 2)] += 1.0;  // δ[n − M] − h_lp[n]
   }
+  return h;
+}
+
+std::vector<double> designBandPass(double low_hz, double high_hz, double sample_rate_hz, int taps) {
+  if (!(low_hz < high_hz)) throw std::invalid_argument("FIR design: the band's lower edge must lie below its upper");
+  std::vector<double> h = designWindowedSinc(FirType::LowPass, high_hz, sample_rate_hz, taps);
+  const std::vector<double> low = designWindowedSinc(FirType::LowPass, low_hz, sample_rate_hz, taps);
+  for (std::size_t n = 0; n < h.size(); ++n) h[n] -= low[n];  // DC gain exactly 0
   return h;
 }
 
@@ -74,19 +84,31 @@ double FirFilter::amplitudeResponse(double f_hz, double sample_rate_hz) const {
   return std::abs(H);
 }
 
-Differentiator::Differentiator(double sample_rate_hz, int order) : rate_hz_(sample_rate_hz), order_(order) {
+Differentiator::Differentiator(double sample_rate_hz, int order, int points)
+    : rate_hz_(sample_rate_hz), order_(order), points_(points) {
   if (!(sample_rate_hz > 0.0)) throw std::invalid_argument("Differentiator: the sample rate must be positive");
   if (order != 1 && order != 2) throw std::invalid_argument("Differentiator: order 1 or 2");
+  if (points != 3 && points != 5) throw std::invalid_argument("Differentiator: a stencil of 3 or 5 points");
 }
 
 double Differentiator::push(double x) {
   if (!primed_) {
-    x1_ = x2_ = x;
+    x_.fill(x);
     primed_ = true;
   }
-  const double y = order_ == 1 ? 0.5 * (x - x2_) * rate_hz_ : (x - 2.0 * x1_ + x2_) * rate_hz_ * rate_hz_;
-  x2_ = x1_;
-  x1_ = x;
+  // x_[i] = x[n − 1 − i]
+  double y;
+  if (points_ == 3) {
+    y = order_ == 1 ? 0.5 * (x - x_[1]) * rate_hz_ : (x - 2.0 * x_[0] + x_[1]) * rate_hz_ * rate_hz_;
+  } else if (order_ == 1) {  // (−x[n] + 8 x[n−1] − 8 x[n−3] + x[n−4]) / 12Δt, at n − 2
+    y = (-x + 8.0 * x_[0] - 8.0 * x_[2] + x_[3]) * (rate_hz_ / 12.0);
+  } else {  // (−x[n] + 16 x[n−1] − 30 x[n−2] + 16 x[n−3] − x[n−4]) / 12Δt², at n − 2
+    y = (-x + 16.0 * x_[0] - 30.0 * x_[1] + 16.0 * x_[2] - x_[3]) * (rate_hz_ * rate_hz_ / 12.0);
+  }
+  x_[3] = x_[2];
+  x_[2] = x_[1];
+  x_[1] = x_[0];
+  x_[0] = x;
   return y;
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ridescope::loads {
 namespace {
@@ -10,24 +11,48 @@ namespace {
 // Channels of the signal buffer.
 enum Channel : std::size_t {
   kV, kAx, kAz, kRoll, kRollRate, kRollAccel, kTravelFt, kTravelRr, kTravelAccelFt, kTravelAccelRr,
-  kPFt, kPRr, kTe, kGear, kOmegaFt, kOmegaRr, kOmegaDotFt, kOmegaDotRr, kSlope, kMass, kChannels
+  kPFt, kPRr, kTe, kGear, kOmegaFt, kOmegaRr, kOmegaDotFt, kOmegaDotRr, kPitchRate, kPitchAccel, kEngineSpeed,
+  kSlope, kMass, kChannels
 };
 
 int tapsFor(const VehicleParameters& vehicle, double rate_hz, const PreprocessorSettings& s) {
   if (!(rate_hz > 0.0)) throw std::invalid_argument("Preprocessor: the sample rate must be positive");
   if (s.estimator_delay_samples < 0) throw std::invalid_argument("Preprocessor: negative estimator delay");
-  if (s.filter_taps != 0) return s.filter_taps;
+  if (s.filter_taps != 0) {
+    if (s.filter_taps < 3 || s.filter_taps % 2 == 0) throw std::invalid_argument("Preprocessor: filter_taps must be odd and ≥ 3");
+    return s.filter_taps;
+  }
   return hammingTapsForTransition(0.5 * vehicle.crossover_frequency_hz, rate_hz);
 }
 
-std::array<int, kChannels> arrivalDelays(int M, int estimator_delay) {
+// A cut-off of the settings: 0 picks `fallback_hz`.
+double cutoff(double setting_hz, double fallback_hz, double rate_hz, const char* name) {
+  const double f = setting_hz == 0.0 ? fallback_hz : setting_hz;
+  if (!(f > 0.0 && f < 0.5 * rate_hz)) {
+    throw std::invalid_argument(std::string("Preprocessor: ") + name + " must lie in (0, f_s/2)");
+  }
+  return f;
+}
+
+std::array<int, kChannels> arrivalDelays(int M, int D1, bool filter_omega, int estimator_delay) {
   std::array<int, kChannels> d{};  // unfiltered: 0
-  const int D1 = Differentiator::delay_samples();
-  d[kAx] = d[kAz] = d[kRollRate] = d[kTravelFt] = d[kTravelRr] = M;
-  d[kRollAccel] = d[kTravelAccelFt] = d[kTravelAccelRr] = M + D1;
-  d[kOmegaDotFt] = d[kOmegaDotRr] = D1;
+  d[kAx] = d[kAz] = d[kRollRate] = d[kPitchRate] = d[kTravelFt] = d[kTravelRr] = M;
+  d[kRollAccel] = d[kPitchAccel] = d[kTravelAccelFt] = d[kTravelAccelRr] = M + D1;
+  d[kOmegaDotFt] = d[kOmegaDotRr] = (filter_omega ? M : 0) + D1;
   d[kSlope] = d[kMass] = estimator_delay;
   return d;
+}
+
+// The IMU's low-passes: one tap fewer (even, delay M − ½) when the IMU reports its frame's
+// mean, which lags the sampled signals by half a sample (header).
+std::vector<double> imuLowPass(double cutoff_hz, double rate_hz, int taps, bool frame_mean) {
+  return designWindowedSinc(FirType::LowPass, cutoff_hz, rate_hz, frame_mean ? taps - 1 : taps);
+}
+
+std::vector<double> travelFilter(const PreprocessorSettings& s, double fc_hz, double rate_hz, int taps) {
+  const double low = cutoff(s.travel_highpass_hz, fc_hz, rate_hz, "travel_highpass_hz");
+  if (s.travel_lowpass_hz == 0.0) return designWindowedSinc(FirType::HighPass, low, rate_hz, taps);
+  return designBandPass(low, cutoff(s.travel_lowpass_hz, fc_hz, rate_hz, "travel_lowpass_hz"), rate_hz, taps);
 }
 
 }  // namespace
@@ -38,17 +63,32 @@ Preprocessor::Preprocessor(const VehicleParameters& vehicle, double sample_rate_
       h0_m_(vehicle.cog_height_m),
       inv_beta_ft_(1.0 / vehicle.velocity_ratio_front),
       inv_beta_rr_(1.0 / vehicle.velocity_ratio_rear),
-      lp_ax_(FirType::LowPass, fc_hz_, sample_rate_hz, tapsFor(vehicle, sample_rate_hz, settings)),
-      lp_az_(lp_ax_.coefficients()),
+      taps_(tapsFor(vehicle, sample_rate_hz, settings)),
+      lp_ax_(imuLowPass(cutoff(0.0, fc_hz_, sample_rate_hz, "crossover_frequency_hz"), sample_rate_hz, taps_,
+                        settings.imu_frame_mean)),
+      lp_az_(imuLowPass(cutoff(settings.vertical_accel_cutoff_hz, fc_hz_, sample_rate_hz, "vertical_accel_cutoff_hz"),
+                        sample_rate_hz, taps_, settings.imu_frame_mean)),
       lp_roll_rate_(lp_ax_.coefficients()),
-      hp_s_ft_(FirType::HighPass, fc_hz_, sample_rate_hz, lp_ax_.taps()),
+      lp_pitch_rate_(imuLowPass(cutoff(settings.pitch_rate_cutoff_hz, fc_hz_, sample_rate_hz, "pitch_rate_cutoff_hz"),
+                                sample_rate_hz, taps_, settings.imu_frame_mean)),
+      hp_s_ft_(travelFilter(settings, fc_hz_, sample_rate_hz, taps_)),
       hp_s_rr_(hp_s_ft_.coefficients()),
-      d_roll_rate_(sample_rate_hz, 1),
-      dd_s_ft_(sample_rate_hz, 2),
-      dd_s_rr_(sample_rate_hz, 2),
-      d_omega_ft_(sample_rate_hz, 1),
-      d_omega_rr_(sample_rate_hz, 1),
-      buffer_(arrivalDelays(lp_ax_.delay_samples(), settings.estimator_delay_samples)),
+      lp_omega_ft_(settings.wheel_speed_cutoff_hz == 0.0
+                       ? std::vector<double>{1.0}
+                       : designWindowedSinc(FirType::LowPass,
+                                            cutoff(settings.wheel_speed_cutoff_hz, fc_hz_, sample_rate_hz,
+                                                   "wheel_speed_cutoff_hz"),
+                                            sample_rate_hz, taps_)),
+      lp_omega_rr_(lp_omega_ft_.coefficients()),
+      filter_omega_(settings.wheel_speed_cutoff_hz != 0.0),
+      d_roll_rate_(sample_rate_hz, 1, settings.derivative_points),
+      d_pitch_rate_(sample_rate_hz, 1, settings.derivative_points),
+      dd_s_ft_(sample_rate_hz, 2, settings.derivative_points),
+      dd_s_rr_(sample_rate_hz, 2, settings.derivative_points),
+      d_omega_ft_(sample_rate_hz, 1, settings.derivative_points),
+      d_omega_rr_(sample_rate_hz, 1, settings.derivative_points),
+      buffer_(arrivalDelays((taps_ - 1) / 2, d_roll_rate_.delay_samples(), filter_omega_,
+                            settings.estimator_delay_samples)),
       in_(kChannels, 0.0),
       out_(kChannels, 0.0) {}
 
@@ -72,8 +112,12 @@ PreprocessedSample Preprocessor::push(const OnboardSample& s) {
   in_[kGear] = static_cast<double>(s.gear);
   in_[kOmegaFt] = s.omega_ft_radps;
   in_[kOmegaRr] = s.omega_rr_radps;
-  in_[kOmegaDotFt] = d_omega_ft_.push(s.omega_ft_radps);
-  in_[kOmegaDotRr] = d_omega_rr_.push(s.omega_rr_radps);
+  in_[kOmegaDotFt] = d_omega_ft_.push(filter_omega_ ? lp_omega_ft_.push(s.omega_ft_radps) : s.omega_ft_radps);
+  in_[kOmegaDotRr] = d_omega_rr_.push(filter_omega_ ? lp_omega_rr_.push(s.omega_rr_radps) : s.omega_rr_radps);
+  // ω_y and θ̈ for the pitch inertia; a ride without the channel has no pitch part.
+  in_[kPitchRate] = lp_pitch_rate_.push(std::isfinite(s.pitch_rate_radps) ? s.pitch_rate_radps : 0.0);
+  in_[kPitchAccel] = d_pitch_rate_.push(in_[kPitchRate]);
+  in_[kEngineSpeed] = std::isfinite(s.engine_speed_rpm) && s.engine_speed_rpm >= 0.0 ? s.engine_speed_rpm : -1.0;
   in_[kSlope] = s.slope_rad;
   in_[kMass] = s.mass_kg;
 
@@ -106,14 +150,19 @@ PreprocessedSample Preprocessor::push(const OnboardSample& s) {
   p.omega_rr_radps = out_[kOmegaRr];
   p.omega_dot_ft_radps2 = out_[kOmegaDotFt];
   p.omega_dot_rr_radps2 = out_[kOmegaDotRr];
+  p.pitch_rate_radps = out_[kPitchRate];
+  p.pitch_accel_radps2 = out_[kPitchAccel];
+  p.engine_speed_rpm = out_[kEngineSpeed];
   p.slope_rad = out_[kSlope];
   p.mass_kg = out_[kMass];
   return p;
 }
 
 void Preprocessor::reset() {
-  for (FirFilter* f : {&lp_ax_, &lp_az_, &lp_roll_rate_, &hp_s_ft_, &hp_s_rr_}) f->reset();
-  for (Differentiator* d : {&d_roll_rate_, &dd_s_ft_, &dd_s_rr_, &d_omega_ft_, &d_omega_rr_}) d->reset();
+  for (FirFilter* f : {&lp_ax_, &lp_az_, &lp_roll_rate_, &lp_pitch_rate_, &hp_s_ft_, &hp_s_rr_, &lp_omega_ft_, &lp_omega_rr_}) {
+    f->reset();
+  }
+  for (Differentiator* d : {&d_roll_rate_, &d_pitch_rate_, &dd_s_ft_, &dd_s_rr_, &d_omega_ft_, &d_omega_rr_}) d->reset();
   buffer_.reset();
   count_ = 0;
 }

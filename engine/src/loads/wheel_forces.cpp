@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace ridescope::loads {
 
-TractionForce tractionForce(const VehicleParameters& v, double engine_torque_Nm, int gear, double omega_dot_rr_radps2) {
+TractionForce tractionForce(const VehicleParameters& v, double engine_torque_Nm, int gear, double omega_dot_rr_radps2,
+                            bool engine_coupled) {
   const double r = v.wheel_radius_rear_m, i_f = v.final_drive_ratio;
   TractionForce f;
   // Inertia turning with the rear wheel, reflected to it: I_rr + I_f i_f² (+ (I_e + I_t) i_tf²).
@@ -15,7 +17,7 @@ TractionForce tractionForce(const VehicleParameters& v, double engine_torque_Nm,
     const double i_tf = *i_t * i_f;  // eq. 2.13
     const double u = i_tf / r;
     f.steady_state_N = engine_torque_Nm * u * v.driveline_efficiency;  // T_e u µ_eff, eq. 2.14
-    inertia += (v.engine_inertia_kgm2 + v.transmission_inertia_kgm2) * i_tf * i_tf;
+    inertia += ((engine_coupled ? v.engine_inertia_kgm2 : 0.0) + v.transmission_inertia_kgm2) * i_tf * i_tf;
   }
   // (I_e + I_t + I_f/i_t² + I_rr/i_tf²) u² v̇ = inertia / r² · (ω̇_rr r), eq. 2.13–2.14.
   f.rotational_mass_N = -inertia * omega_dot_rr_radps2 / r;
@@ -68,6 +70,16 @@ WheelForces WheelForceModel::compute(const PreprocessedSample& p) const {
   zr.drag_N = c.drag_N * h / wb;
   zr.inertial_N = c.inertial_N * h / wb;
   zr.unsprung_N = F_un_rr * cr;
+  // Pitch inertia of the sprung mass and the wheels it guides (header).
+  if (set_.pitch_inertia) {
+    const double a = wb - v.cog_to_rear_axle_m, b = v.cog_to_rear_axle_m;
+    const double pitch_ft = (v.pitch_inertia_kgm2 / wb + v.unsprung_mass_front_kg * a) * p.pitch_accel_radps2;
+    const double pitch_rr = -(v.pitch_inertia_kgm2 / wb + v.unsprung_mass_rear_kg * b) * p.pitch_accel_radps2;
+    zf.pitch_N = pitch_ft * cr;
+    zr.pitch_N = pitch_rr * cr;
+    out.front.y.pitch_N = pitch_ft * sr;
+    out.rear.y.pitch_N = pitch_rr * sr;
+  }
 
   // Lateral, eq. 2.52–2.53.
   LateralParts& yf = out.front.y;
@@ -106,7 +118,13 @@ WheelForces WheelForceModel::compute(const PreprocessedSample& p) const {
   xf.brake_N = -cap_ft * dir_ft + hold * share_ft;
   xf.rolling_resistance_N = -v.rolling_resistance * out.front.Fz_N * dir_ft;  // eq. 2.46
   LongitudinalParts& xr = out.rear.x;
-  const TractionForce ft = tractionForce(v, p.Te_Nm, p.gear, p.omega_dot_rr_radps2);
+  // A slipping clutch decouples the engine (needs n_e; header).
+  bool engine_coupled = true;
+  if (const auto i_t = v.gearRatio(p.gear); i_t && p.engine_speed_rpm >= 0.0) {
+    const double n_wheel = std::abs(p.omega_rr_radps) * *i_t * v.final_drive_ratio * 60.0 / (2.0 * std::numbers::pi);
+    engine_coupled = std::abs(p.engine_speed_rpm - n_wheel) <= set_.clutch_slip_tolerance * n_wheel;
+  }
+  const TractionForce ft = tractionForce(v, p.Te_Nm, p.gear, p.omega_dot_rr_radps2, engine_coupled);
   xr.traction_N = ft.steady_state_N;
   xr.wheel_dynamics_N = ft.rotational_mass_N;
   xr.brake_N = -cap_rr * dir_rr + hold * (1.0 - share_ft);

@@ -11,10 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 namespace ridescope::loads {
@@ -41,7 +43,11 @@ TEST(FirFilter, DefaultTapsGiveATransitionOfHalfTheCutOff) {
   const Preprocessor pre(referenceLike(), kRate);
   EXPECT_EQ(pre.filter_taps(), 111);
   EXPECT_EQ(pre.filter_delay_samples(), 55);
-  EXPECT_EQ(pre.total_delay_samples(), 56);  // s̈ and ω̇_x: one more for the differentiator
+  // s̈, ω̇_x, θ̈: two more for the 5-point differences (fir_filter.h), one for 3 points.
+  EXPECT_EQ(pre.total_delay_samples(), 57);
+  PreprocessorSettings three;
+  three.derivative_points = 3;
+  EXPECT_EQ(Preprocessor(referenceLike(), kRate, three).total_delay_samples(), 56);
 }
 
 TEST(FirFilter, LowPassHasDcGainOneAndHighPassZero) {
@@ -112,8 +118,9 @@ TEST(FirFilter, LinearPhaseDelaysEverySinusoidByHalfTheLength) {
   }
 }
 
-TEST(FirFilter, RefusesEvenTapsAndACutOffBeyondNyquist) {
-  EXPECT_THROW(designWindowedSinc(FirType::LowPass, 6.0, kRate, 10), std::invalid_argument);
+TEST(FirFilter, RefusesAnEvenHighPassAndACutOffBeyondNyquist) {
+  EXPECT_THROW(designWindowedSinc(FirType::HighPass, 6.0, kRate, 10), std::invalid_argument);
+  EXPECT_THROW(designWindowedSinc(FirType::LowPass, 6.0, kRate, 0), std::invalid_argument);
   EXPECT_THROW(designWindowedSinc(FirType::LowPass, 50.0, kRate, 11), std::invalid_argument);
   EXPECT_THROW(designWindowedSinc(FirType::HighPass, 0.0, kRate, 11), std::invalid_argument);
 }
@@ -166,8 +173,9 @@ TEST(Preprocessor, AlignsFilteredUnfilteredAndEstimatedStepsToTheSameInstant) {
   for (const int estimator_delay : {0, 30, 120}) {
     PreprocessorSettings settings;
     settings.estimator_delay_samples = estimator_delay;
+    settings.imu_frame_mean = false;  // a_x sampled like the others here (the IMU's mean: below)
     Preprocessor pre(referenceLike(), kRate, settings);
-    EXPECT_EQ(pre.total_delay_samples(), std::max(56, estimator_delay));
+    EXPECT_EQ(pre.total_delay_samples(), std::max(57, estimator_delay));
     constexpr int kStep = 200;  // the input sample where every signal steps
     for (int k = 0; k < 600; ++k) {
       OnboardSample s;
@@ -194,6 +202,68 @@ TEST(Preprocessor, AlignsFilteredUnfilteredAndEstimatedStepsToTheSameInstant) {
       }
     }
   }
+}
+
+TEST(Preprocessor, TheImuFrameMeanArrivesAtTheInstantOfTheSampledSignals) {
+  // A ramp x(t) = c t: sampled, it reads c k Δt at sample k; the IMU's mean over the frame
+  // (k − 1, k] reads c (k − ½) Δt. After the preprocessor both belong to the same instant.
+  const double c = 0.8;
+  Preprocessor pre(referenceLike(), kRate);
+  for (int k = 0; k < 500; ++k) {
+    OnboardSample s;
+    s.mass_kg = 330;
+    s.ax_mps2 = c * (k - 0.5) / kRate;  // IMU, frame mean
+    s.az_mps2 = kG + c * (k - 0.5) / kRate;
+    s.pitch_rate_radps = c * (k - 0.5) / kRate;
+    s.v_mps = c * k / kRate;  // sampled
+    const PreprocessedSample p = pre.push(s);
+    if (p.index < 200) continue;
+    ASSERT_NEAR(p.ax_mps2, p.v_mps, 1e-9) << p.index;
+    ASSERT_NEAR(p.az_raw_mps2 - kG, p.v_mps, 1e-9) << p.index;
+    ASSERT_NEAR(p.pitch_rate_radps, p.v_mps, 1e-9) << p.index;
+    ASSERT_NEAR(p.pitch_accel_radps2, c, 1e-9) << p.index;
+  }
+}
+
+TEST(Differentiator, FivePointStencilsAreExactForQuarticsAndKeepTheHighFrequencies) {
+  // Fourth-order accurate: exact for a polynomial of degree 4 (first derivative) and of
+  // degree 5 (second, by symmetry), delayed by 2 samples.
+  Differentiator d1(kRate, 1, 5), d2(kRate, 2, 5);
+  EXPECT_EQ(d1.delay_samples(), 2);
+  const auto x = [](double t) { return 1.0 + 2.0 * t - 3.0 * t * t + 0.5 * t * t * t + 0.25 * t * t * t * t; };
+  const auto dx = [](double t) { return 2.0 - 6.0 * t + 1.5 * t * t + t * t * t; };
+  const auto ddx = [](double t) { return -6.0 + 3.0 * t + 3.0 * t * t; };
+  for (int n = 0; n < 50; ++n) {
+    const double y1 = d1.push(x(n / kRate)), y2 = d2.push(x(n / kRate));
+    if (n < 4) continue;
+    EXPECT_NEAR(y1, dx((n - 2) / kRate), 1e-9) << n;
+    EXPECT_NEAR(y2, ddx((n - 2) / kRate), 1e-7) << n;
+  }
+  // Gain of the second difference at 30 Hz, 100 Hz sampling, against −ω²:
+  // 3 points (2 cos θ − 2)/θ², 5 points (−2 cos 2θ + 32 cos θ − 30)/(12 θ²), θ = ω Δt.
+  const double theta = 2 * kPi * 30.0 / kRate;
+  for (const int points : {3, 5}) {
+    Differentiator d(kRate, 2, points);
+    double sum2 = 0.0;  // over 400 samples = 120 periods
+    for (int n = 0; n < 410; ++n) {
+      const double y = d.push(std::sin(theta * n));
+      if (n >= 10) sum2 += y * y;
+    }
+    const double peak = std::sqrt(2.0 * sum2 / 400.0);
+    const double expected = points == 3 ? (2 - 2 * std::cos(theta)) / (theta * theta)
+                                        : (-2 * std::cos(2 * theta) + 32 * std::cos(theta) - 30) / (-12 * theta * theta);
+    EXPECT_NEAR(peak / (theta * theta * kRate * kRate), expected, 1e-9) << points;
+    EXPECT_GT(expected, points == 3 ? 0.73 : 0.89);
+  }
+}
+
+TEST(FirFilter, BandPassHasNoDcAndPassesTheWheelHopBand) {
+  const FirFilter bp(designBandPass(1.0, 35.0, kRate, 111));
+  EXPECT_NEAR(std::accumulate(bp.coefficients().begin(), bp.coefficients().end(), 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(bp.amplitudeResponse(13.0, kRate), 1.0, 0.005);
+  EXPECT_NEAR(bp.amplitudeResponse(35.0, kRate), 0.5, 0.02);
+  EXPECT_LT(bp.amplitudeResponse(45.0, kRate), 0.005);
+  EXPECT_THROW(designBandPass(35.0, 1.0, kRate, 111), std::invalid_argument);
 }
 
 TEST(Preprocessor, HighPassedTravelIsTheWheelTravelAndLosesItsStaticPart) {
@@ -353,6 +423,137 @@ TEST(WheelForces, SteadyTractionIsTorqueTimesOverallRatioAndEfficiency) {
   const double rotational = (0.05 + 0.01 + 0.02 / (2.977 * 2.977) + 0.8 / (i_tf * i_tf)) * u * u * vdot;
   EXPECT_NEAR(tractionForce(v, 0.0, 2, vdot / 0.31).rotational_mass_N, -rotational, 1e-9);
   EXPECT_EQ(tractionForce(v, 100.0, 0, 0.0).steady_state_N, 0.0);  // neutral
+}
+
+TEST(WheelForces, ConstantPitchAccelerationTransfersJOverPBetweenTheAxles) {
+  // A rigid sprung mass turning about its COG with θ̈ needs the moment J θ̈ from the axles,
+  // a F_ft − b F_rr = J θ̈ with F_ft + F_rr = 0: F_ft = −F_rr = J θ̈ / p. The wheels, guided
+  // by the body, accelerate by +a θ̈ (front) and −b θ̈ (rear) and add m_un of that.
+  VehicleParameters v = referenceLike();
+  v.pitch_inertia_kgm2 = 55.0;
+  const double theta_dd = 4.0, phi = 0.3;
+  const double a = v.wheelbase_m - v.cog_to_rear_axle_m, b = v.cog_to_rear_axle_m;
+  PreprocessedSample p;
+  p.mass_kg = 330;
+  p.az_mps2 = kG;
+  p.roll_rad = phi;
+  p.pitch_accel_radps2 = theta_dd;
+  const WheelForces f = WheelForceModel(v).compute(p);
+  const double front = (55.0 / 1.5 + 26 * a) * theta_dd, rear = -(55.0 / 1.5 + 32 * b) * theta_dd;
+  EXPECT_NEAR(f.front.z.pitch_N, front * std::cos(phi), 1e-9);
+  EXPECT_NEAR(f.rear.z.pitch_N, rear * std::cos(phi), 1e-9);
+  EXPECT_NEAR(f.front.y.pitch_N, front * std::sin(phi), 1e-9);
+  EXPECT_NEAR(f.rear.y.pitch_N, rear * std::sin(phi), 1e-9);
+  // The sprung part is a pure couple: the axle loads add up to the wheels' own inertia.
+  EXPECT_NEAR(f.front.z.pitch_N + f.rear.z.pitch_N, (26 * a - 32 * b) * theta_dd * std::cos(phi), 1e-9);
+  // Off, as eq. 2.50–2.51 stand.
+  WheelForceSettings off;
+  off.pitch_inertia = false;
+  EXPECT_EQ(WheelForceModel(v, off).compute(p).front.z.pitch_N, 0.0);
+}
+
+TEST(WheelForces, PitchRateRampThroughTheChainGivesItsConstantAcceleration) {
+  // ω_y = c t: the linear-phase low-pass passes a ramp unchanged (delayed), its central
+  // difference is c exactly, and the load transfer is the closed form above.
+  VehicleParameters v = referenceLike();
+  v.pitch_inertia_kgm2 = 55.0;
+  const double c = 2.5;  // rad/s²
+  WheelForceEstimator chain(v, kRate);
+  WheelForces f;
+  for (int k = 0; k < 400; ++k) {
+    OnboardSample s;
+    s.mass_kg = 330;
+    s.az_mps2 = kG;
+    s.pitch_rate_radps = c * k / kRate;
+    f = chain.push(s);
+  }
+  const double a = v.wheelbase_m - v.cog_to_rear_axle_m;
+  EXPECT_NEAR(f.front.z.pitch_N, (55.0 / 1.5 + 26 * a) * c, 1e-6);
+  // A ride without ω_y has no pitch part.
+  WheelForceEstimator without(v, kRate);
+  OnboardSample s;
+  s.mass_kg = 330;
+  s.az_mps2 = kG;
+  for (int k = 0; k < 200; ++k) f = without.push(s);
+  EXPECT_EQ(f.front.z.pitch_N, 0.0);
+  EXPECT_TRUE(std::isfinite(f.front.Fz_N));
+}
+
+TEST(WheelForces, ASlippingClutchLeavesTheEngineInertiaOut) {
+  const VehicleParameters v = referenceLike();
+  const double i_tf = 2.977 * 2.91, u = i_tf / 0.31, omega_dot = -20.0;  // braking, 2nd gear
+  const double engaged = (0.05 + 0.01 + 0.02 / (2.977 * 2.977) + 0.8 / (i_tf * i_tf)) * u * u * omega_dot * 0.31;
+  const double slipping = (0.01 + 0.02 / (2.977 * 2.977) + 0.8 / (i_tf * i_tf)) * u * u * omega_dot * 0.31;
+  EXPECT_NEAR(tractionForce(v, 0.0, 2, omega_dot, true).rotational_mass_N, -engaged, 1e-9);
+  EXPECT_NEAR(tractionForce(v, 0.0, 2, omega_dot, false).rotational_mass_N, -slipping, 1e-9);
+  // Through the model: the engine speed decides (eq. 2.14 needs n_e = i_tf ω_rr).
+  PreprocessedSample p;
+  p.mass_kg = 330;
+  p.az_mps2 = kG;
+  p.gear = 2;
+  p.omega_rr_radps = 20.0;
+  p.omega_dot_rr_radps2 = omega_dot;
+  const double n_wheel = 20.0 * i_tf * 60.0 / (2.0 * kPi);
+  const WheelForceModel model(v);
+  p.engine_speed_rpm = n_wheel * 1.01;  // within the tolerance
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged, 1e-9);
+  p.engine_speed_rpm = 1800.0;  // the engine held at the clutch's speed above the wheel's
+  ASSERT_GT(1800.0, n_wheel * 1.05);
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -slipping, 1e-9);
+  p.engine_speed_rpm = -1.0;  // not logged: coupled
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged, 1e-9);
+}
+
+TEST(Preprocessor, LowPassedWheelSpeedsGiveTheDecelerationWithoutTheQuantisationNoise) {
+  // A constant deceleration of the wheel, quantised to 0.01 rad/s as the ABS sends it: the
+  // plain difference quotient jumps by ±0.5 rad/s² per sample, the low-passed one stays at
+  // the true ω̇ within the quantum's share left above the cut-off.
+  const VehicleParameters v = referenceLike();
+  const double omega_dot = -3.37;
+  for (const double cutoff : {0.0, 10.0}) {
+    PreprocessorSettings settings;
+    settings.wheel_speed_cutoff_hz = cutoff;
+    Preprocessor pre(v, kRate, settings);
+    double worst = 0.0;
+    for (int k = 0; k < 800; ++k) {
+      OnboardSample s;
+      s.mass_kg = 330;
+      s.omega_ft_radps = 0.01 * std::round((80.0 + omega_dot * k / kRate) / 0.01);
+      const PreprocessedSample p = pre.push(s);
+      if (p.index > 200) worst = std::max(worst, std::abs(p.omega_dot_ft_radps2 - omega_dot));
+    }
+    if (cutoff == 0.0) {
+      EXPECT_GT(worst, 0.3);
+    } else {
+      EXPECT_LT(worst, 0.1);
+    }
+  }
+}
+
+TEST(Preprocessor, VerticalAccelerationKeepsTheWheelHopBandAboveTheCrossover) {
+  const VehicleParameters v = referenceLike();
+  const double w = 2 * kPi * 13.0;  // wheel hop, above f_c = 6 Hz
+  for (const double cutoff : {0.0, 30.0}) {
+    PreprocessorSettings settings;
+    settings.vertical_accel_cutoff_hz = cutoff;
+    Preprocessor pre(v, kRate, settings);
+    double peak = 0.0;
+    for (int k = 0; k < 800; ++k) {
+      OnboardSample s;
+      s.mass_kg = 330;
+      s.az_mps2 = kG + std::sin(w * k / kRate);
+      const PreprocessedSample p = pre.push(s);
+      if (p.index > 200) peak = std::max(peak, std::abs(p.az_raw_mps2 - kG));
+    }
+    if (cutoff == 0.0) {
+      EXPECT_LT(peak, 0.005);  // at f_c as Table 2.1: the stop band
+    } else {
+      EXPECT_NEAR(peak, 1.0, 0.01);
+    }
+  }
+  PreprocessorSettings bad;
+  bad.vertical_accel_cutoff_hz = 50.0;  // the Nyquist frequency
+  EXPECT_THROW(Preprocessor(v, kRate, bad), std::invalid_argument);
 }
 
 TEST(WheelForces, BatchEstimatesLieOnTheInputTimeBase) {

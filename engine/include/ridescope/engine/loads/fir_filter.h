@@ -18,6 +18,7 @@
 // (as if the signal had always had that value), so a low-pass starts at its input and a
 // high-pass at 0, without a start-up transient.
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -29,9 +30,16 @@ enum class FirType { LowPass, HighPass };
 // `transition_hz` wide at `sample_rate_hz`: N ≥ 3.3 f_s / Δf, at least 3.
 int hammingTapsForTransition(double transition_hz, double sample_rate_hz);
 
-// The taps of the windowed-sinc design above. Throws std::invalid_argument for an even or
-// non-positive `taps` or a cut-off outside (0, f_s/2).
+// The taps of the windowed-sinc design above. Throws std::invalid_argument for a
+// non-positive `taps`, an even `taps` for a high-pass or a cut-off outside (0, f_s/2). An
+// even number of taps (low-pass only: its response is zero at f_s/2) is linear-phase too,
+// with the half-integer group delay (N − 1)/2: it lines up a signal that already lags by
+// half a sample (an IMU that reports the mean over its frame) with the sampled ones.
 std::vector<double> designWindowedSinc(FirType type, double cutoff_hz, double sample_rate_hz, int taps);
+
+// A band-pass of the same design, h_lp(high) − h_lp(low) (DC gain exactly 0, −6 dB at
+// both edges, linear phase with group delay (N − 1)/2).
+std::vector<double> designBandPass(double low_hz, double high_hz, double sample_rate_hz, int taps);
 
 class FirFilter {
  public:
@@ -44,8 +52,9 @@ class FirFilter {
   void reset() { primed_ = false; }
 
   int taps() const { return static_cast<int>(taps_.size()); }
-  // Group delay (N − 1)/2 samples (exact for symmetric taps).
+  // Group delay (N − 1)/2 samples (exact for symmetric taps), rounded down for even taps.
   int delay_samples() const { return (taps() - 1) / 2; }
+  double group_delay_samples() const { return 0.5 * (taps() - 1); }
   const std::vector<double>& coefficients() const { return taps_; }
   // |H(e^{jω})| at f_hz for sampling at sample_rate_hz (for tests and plots).
   double amplitudeResponse(double f_hz, double sample_rate_hz) const;
@@ -57,24 +66,29 @@ class FirFilter {
   bool primed_ = false;
 };
 
-// Numerical derivative by central differences at a fixed sample rate: first order
-// y[n] = (x[n] − x[n−2]) / (2 Δt), second order y[n] = (x[n] − 2 x[n−1] + x[n−2]) / Δt².
-// Both are the derivative at sample n − 1: delay 1 sample, no phase error beyond it (the
-// stencils are symmetric about n − 1). The first sample primes the history (derivative 0).
+// Numerical derivative by central differences at a fixed sample rate. The 3-point stencils,
+// first order y[n] = (x[n] − x[n−2]) / (2 Δt), second order y[n] = (x[n] − 2 x[n−1] +
+// x[n−2]) / Δt², are the derivative at sample n − 1 (delay 1). Their gain falls with the
+// frequency: sinc(f Δt)-like, 0.88 for the second derivative at 20 Hz, 0.74 at 30 Hz at
+// 100 Hz sampling. The 5-point stencils (−x[n] + 8 x[n−1] − 8 x[n−3] + x[n−4]) / 12Δt and
+// (−x[n] + 16 x[n−1] − 30 x[n−2] + 16 x[n−3] − x[n−4]) / 12Δt² (fourth-order accurate) are
+// the derivative at n − 2 (delay 2) and keep 0.98 at 20 Hz, 0.90 at 30 Hz. All stencils are
+// symmetric about their centre: no phase error beyond the delay. The first sample primes
+// the history (derivative 0).
 class Differentiator {
  public:
-  Differentiator(double sample_rate_hz, int order);
-
+  Differentiator(double sample_rate_hz, int order, int points = 3);
   double push(double x);
   void reset() { primed_ = false; }
-
   int order() const { return order_; }
-  static constexpr int delay_samples() { return 1; }
+  int points() const { return points_; }
+  int delay_samples() const { return points_ == 5 ? 2 : 1; }
 
  private:
   double rate_hz_;
   int order_;
-  double x1_ = 0.0, x2_ = 0.0;  // x[n−1], x[n−2]
+  int points_;
+  std::array<double, 4> x_{};  // x[n−1] … x[n−4]
   bool primed_ = false;
 };
 

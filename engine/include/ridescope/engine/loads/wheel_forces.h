@@ -31,6 +31,15 @@
 //     l_cog = ((m − m_un,ft − m_un,rr) b + m_un,ft p) / m (the lever rule of all three bodies).
 //   * eq. 2.44–2.45: s is the wheel travel, compression positive (preprocessor.h), so that
 //     F_un = m_un s̈ adds to the tyre load when the wheel accelerates upwards.
+//   * eq. 2.50–2.51 split the sprung mass onto the axles as a rigid body at rest in pitch.
+//     Its pitch acceleration θ̈ needs the moment J_s θ̈ from the suspension forces, i.e.
+//     ±J_s θ̈ / p on the axle loads (nose up: front up, rear down), and the wheels, guided
+//     by the body, follow it with ±m_un l θ̈ (l = p − b front, b rear). Both are the part
+//     pitch_N = ±(J_s/p + m_un l) θ̈ cos φ of F_Z (and tan φ of it in F_Y), with θ̈ from the
+//     pitch rate ω_y of Table 2.1.
+//   * eq. 2.14: the engine's inertia turns with the rear wheel only while the clutch is
+//     engaged; with the engine speed logged, a clutch whose engine side runs more than
+//     WheelForceSettings::clutch_slip_tolerance off i_tf ω_rr slips and leaves I_e out.
 //   * eq. 2.46–2.49, 2.54–2.55: brake and rolling-resistance moments oppose the wheel's
 //     rotation; they act with the direction ω / √(ω² + ω_s²), so a wheel at rest carries no
 //     brake force from a held lever. At standstill the held brakes carry the slope force
@@ -63,7 +72,8 @@ struct VerticalParts {
   double drag_N = 0.0;       // ∓ F_D h_cog / p
   double inertial_N = 0.0;   // ∓ F_I|X h_cog / p
   double unsprung_N = 0.0;   // F_un cos φ
-  double total() const { return normal_N + slope_N + drag_N + inertial_N + unsprung_N; }
+  double pitch_N = 0.0;      // ±(J_s/p + m_un l) θ̈ cos φ, pitch inertia (see header)
+  double total() const { return normal_N + slope_N + drag_N + inertial_N + unsprung_N + pitch_N; }
 };
 
 // F_Y of one wheel, eq. 2.52–2.53.
@@ -73,7 +83,8 @@ struct LateralParts {
   double drag_N = 0.0;         // ∓ F_D d_cog / p
   double inertial_N = 0.0;     // ∓ F_I|X d_cog / p
   double unsprung_N = 0.0;     // F_un sin φ
-  double total() const { return centrifugal_N + slope_N + drag_N + inertial_N + unsprung_N; }
+  double pitch_N = 0.0;        // ±(J_s/p + m_un l) θ̈ sin φ
+  double total() const { return centrifugal_N + slope_N + drag_N + inertial_N + unsprung_N + pitch_N; }
 };
 
 // F_X of one wheel, eq. 2.54–2.55.
@@ -102,18 +113,24 @@ struct WheelForces {
 // The driveline model of section 2.3.2: F_T = T_e u µ_eff − (I_e + I_t + I_f/i_t² +
 // I_rr/i_tf²) u² v̇ (eq. 2.14, u = i_t i_f / r_rr), with v̇ = ω̇_rr r_rr (eq. 2.13) taken
 // from the rear wheel's own speed. In neutral (or a gear the vehicle does not have) only
-// the rear wheel and the final drive turn with the wheel and no torque arrives.
+// the rear wheel and the final drive turn with the wheel and no torque arrives. With
+// `engine_coupled` false (a slipping clutch) the torque still arrives but I_e is left out.
 struct TractionForce {
   double steady_state_N = 0.0;
   double rotational_mass_N = 0.0;  // −(…) u² v̇
   double total() const { return steady_state_N + rotational_mass_N; }
 };
 TractionForce tractionForce(const VehicleParameters& vehicle, double engine_torque_Nm, int gear,
-                            double omega_dot_rr_radps2);
+                            double omega_dot_rr_radps2, bool engine_coupled = true);
 
 struct WheelForceSettings {
   // ω_s of the direction ω / √(ω² + ω_s²) of the brake and rolling-resistance moments.
   double spin_smoothing_radps = 0.5;
+  // Relative difference |n_e − i_tf ω_rr| / (i_tf ω_rr) above which the clutch counts as
+  // slipping and the engine's inertia as decoupled (eq. 2.14; needs n_e).
+  double clutch_slip_tolerance = 0.05;
+  // Whether F_Z and F_Y carry the pitch inertia of the sprung mass (pitch_N, needs ω_y).
+  bool pitch_inertia = true;
 };
 
 class WheelForceModel {
