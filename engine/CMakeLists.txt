@@ -20,6 +20,7 @@ add_library(ridescope_engine
   src/sim/road_surface.cpp
   src/sim/rider.cpp
   src/model/linear_inplane.cpp
+  src/model/linear_ride.cpp
   src/sim/motorcycle.cpp
   src/sim/sensors.cpp
   src/sim/simulation.cpp
