@@ -32,6 +32,7 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
     return;
   }
   const std::vector<double>* n_engine = series.column("n_engine");
+  const std::vector<double>* altitude = series.column("alt");  // GPS, optional
   const std::size_t n = series.size();
   enum { V, AX, AZ, ROLL, ROLL_RATE, YAW, SFT, SRR, PFT, PRR, TE, GEAR, OFT, ORR };
 
@@ -78,6 +79,8 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
       input.yaw_rate_radps = at(YAW);
       input.engine_speed_rpm = n_engine && std::isfinite((*n_engine)[k]) ? (*n_engine)[k] : -1.0;
     }
+    // The GPS altitude only at its fixes and never on a held sample (NaN: no fix).
+    input.altitude_m = !gap && altitude ? (*altitude)[k] : kNaN;
     const loads::LoadsOutput out = chain.push(input);
     if (!gap) {
       slope[k] = out.slope.slope_rad;

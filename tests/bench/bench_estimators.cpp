@@ -32,14 +32,14 @@ VehicleParameters benchVehicle() {
 
 // One minute at 100 Hz of accelerating and coasting on a rolling grade.
 struct Signals {
-  std::vector<double> v, ax, yaw, te, omega;
+  std::vector<double> v, ax, yaw, te, omega, alt;
   std::vector<int> gear;
 };
 
 Signals makeSignals() {
   Signals s;
   const int n = 6000;
-  double v = 10.0;
+  double v = 10.0, h = 500.0;
   for (int k = 0; k < n; ++k) {
     const double t = 0.01 * k;
     const double a = std::sin(0.3 * t);
@@ -51,6 +51,8 @@ Signals makeSignals() {
     s.te.push_back(std::max(0.0, 40.0 + 30.0 * a));
     s.omega.push_back(v / 0.31);
     s.gear.push_back(3);
+    h += v * std::sin(alpha) * 0.01;
+    s.alt.push_back(k % 10 == 0 ? h : std::nan(""));  // a 10 Hz GPS, empty between fixes
   }
   return s;
 }
@@ -73,6 +75,26 @@ void BM_AllThreeEstimatorsPerSample(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 BENCHMARK(BM_AllThreeEstimatorsPerSample);
+
+// The same with the GPS altitude: the slope estimator's a_x offset filter runs too.
+void BM_AllThreeEstimatorsPerSampleWithAltitude(benchmark::State& state) {
+  const VehicleParameters vehicle = benchVehicle();
+  const Signals s = makeSignals();
+  loads::SlopeEstimator slope;
+  loads::Driveline driveline(vehicle);
+  loads::MassEstimator mass(vehicle);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto d = driveline.step({0.01, s.te[k], s.gear[k], s.omega[k], -1.0});
+    const auto a = slope.step({0.01, s.ax[k], s.v[k], s.yaw[k], s.alt[k]});
+    const double m = mass.step({0.01, d.traction_force_N, d.engaged, s.v[k], driveline.vehicle_acceleration_mps2(),
+                                a.slope_rad, s.yaw[k]});
+    benchmark::DoNotOptimize(m);
+    if (++k == s.v.size()) k = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_AllThreeEstimatorsPerSampleWithAltitude);
 
 }  // namespace
 

@@ -29,7 +29,7 @@ LoadsChain::LoadsChain(const VehicleParameters& vehicle, double sample_rate_hz, 
 LoadsOutput LoadsChain::push(const LoadsInput& in) {
   LoadsOutput out;
   const OnboardSample& s = in.onboard;
-  out.slope = slope_.step({in.dt_s, s.ax_mps2, s.v_mps, in.yaw_rate_radps});
+  out.slope = slope_.step({in.dt_s, s.ax_mps2, s.v_mps, in.yaw_rate_radps, in.altitude_m});
   const DrivelineOutput traction =
       driveline_.step({in.dt_s, s.Te_Nm, s.gear, s.omega_rr_radps, in.engine_speed_rpm});
   MassInput m;

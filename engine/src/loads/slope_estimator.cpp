@@ -31,6 +31,93 @@ void SlopeEstimator::reset() {
   vdot_mps2_ = 0.0;
   innovation_ = 0.0;
   prev_ax_ = 0.0;
+  xa_.setZero();
+  Pa_.setZero();
+  Pa_(B, B) = tuning_.ax_offset_initial_std_mps2 * tuning_.ax_offset_initial_std_mps2;
+  alt_initialised_ = false;
+  since_alt_update_s_ = 0.0;
+  altitude_innovation_ = 0.0;
+  gm_dt_s_ = -1.0;
+  gm_phi_ = 1.0;
+}
+
+// ---- The a_x offset from the GPS altitude (header comment) ------------------------------
+
+SlopeEstimator::AltitudeState SlopeEstimator::altitudeModel(const AltitudeState& x, double ax_mps2,
+                                                            double v_prev_mps, double v_mps, double dt_s,
+                                                            double gps_error_time_constant_s) {
+  const double v_mean = 0.5 * (v_prev_mps + v_mps);
+  AltitudeState next;
+  next(H) = x(H) + dt_s * v_mean * (ax_mps2 - x(B)) / kGravity -
+            (v_mps * v_mps - v_prev_mps * v_prev_mps) / (2.0 * kGravity);
+  next(B) = x(B);
+  next(E) = std::exp(-dt_s / gps_error_time_constant_s) * x(E);
+  return next;
+}
+
+Eigen::Matrix3d SlopeEstimator::altitudeSystemMatrix(double v_prev_mps, double v_mps, double dt_s,
+                                                     double gps_error_time_constant_s) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+  A(H, B) = -dt_s * 0.5 * (v_prev_mps + v_mps) / kGravity;
+  A(E, E) = std::exp(-dt_s / gps_error_time_constant_s);
+  return A;
+}
+
+// z_h = h + e (+ r_h).
+Eigen::RowVector3d SlopeEstimator::altitudeMeasurementMatrix() { return {1.0, 0.0, 1.0}; }
+
+double SlopeEstimator::ax_offset_std_mps2() const { return std::sqrt(std::max(Pa_(B, B), 0.0)); }
+
+void SlopeEstimator::stepAltitude(const SlopeInput& in, double ax_corrected, double v_prev) {
+  const double dt = in.dt_s;
+  const double tau = tuning_.gps_altitude_error_time_constant_s;
+  const double sigma_e = tuning_.gps_altitude_error_std_m;
+  const double r = tuning_.gps_altitude_noise_std_m * tuning_.gps_altitude_noise_std_m;
+  const bool fix = std::isfinite(in.altitude_m);
+  if (!alt_initialised_) {
+    if (!fix) return;
+    // The first fix: h = z − e − r_h with e ~ N(0, σ_e²), so Var h = σ_e² + R_h, Cov(h, e) = −σ_e².
+    xa_(H) = in.altitude_m;
+    xa_(E) = 0.0;
+    Pa_(H, H) = sigma_e * sigma_e + r;
+    Pa_(E, E) = sigma_e * sigma_e;
+    Pa_(H, E) = Pa_(E, H) = -sigma_e * sigma_e;
+    Pa_(H, B) = Pa_(B, H) = Pa_(E, B) = Pa_(B, E) = 0.0;
+    alt_initialised_ = true;
+    since_alt_update_s_ = 0.0;
+    return;
+  }
+  // Prediction, x = f_h(x), P = A_h P A_hᵀ + Q_h. A_h (altitudeSystemMatrix) is the identity
+  // but for A(H, B) and A(E, E): P is updated in place by those two (same result, fewer flops).
+  if (dt != gm_dt_s_) {
+    gm_dt_s_ = dt;
+    gm_phi_ = std::exp(-dt / tau);
+  }
+  const double a = -dt * 0.5 * (v_prev + in.v_mps) / kGravity;
+  const double phi = gm_phi_;
+  const double v_mean = 0.5 * (v_prev + in.v_mps);
+  xa_(H) += dt * v_mean * (ax_corrected - xa_(B)) / kGravity -
+            (in.v_mps * in.v_mps - v_prev * v_prev) / (2.0 * kGravity);
+  xa_(E) *= phi;
+  Pa_.row(H) += a * Pa_.row(B);
+  Pa_.col(H) += a * Pa_.col(B);
+  Pa_.row(E) *= phi;
+  Pa_.col(E) *= phi;
+  Pa_(H, H) += tuning_.altitude_process_density_m2_per_s * dt;
+  Pa_(B, B) += tuning_.ax_offset_process_density_m2_per_s5 * dt;
+  Pa_(E, E) += sigma_e * sigma_e * (1.0 - phi * phi);
+  since_alt_update_s_ += dt;
+  altitude_innovation_ = 0.0;
+  if (!fix || since_alt_update_s_ + 1e-9 < tuning_.gps_altitude_update_interval_s) return;
+  // Correction with the GPS altitude (scalar innovation).
+  since_alt_update_s_ = 0.0;
+  const Eigen::RowVector3d Hh = altitudeMeasurementMatrix();
+  altitude_innovation_ = in.altitude_m - Hh * xa_;
+  const double S = (Hh * Pa_ * Hh.transpose())(0, 0) + r;
+  const Eigen::Vector3d K = Pa_ * Hh.transpose() / S;
+  xa_ += K * altitude_innovation_;
+  const Eigen::Matrix3d IKH = Eigen::Matrix3d::Identity() - K * Hh;
+  Pa_ = IKH * Pa_ * IKH.transpose() + K * r * K.transpose();  // Joseph form
 }
 
 // eq. 2.7: A_s = [1 −s g; 0 1].
@@ -53,11 +140,15 @@ SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
     last_v_ = in.v_mps;
     prev_ax_ = correctedAx(in);
     initialised_ = true;
-    return {slope_rad(), slope_variance_rad2(), active_};
+    if (!alt_initialised_) stepAltitude(in, prev_ax_, in.v_mps);
+    return {slope_rad(), slope_variance_rad2(), active_, xa_(B)};
   }
+  const double ax_now = correctedAx(in);
+  const double v_prev = last_v_;
+  stepAltitude(in, ax_now, v_prev);
 
   // v̇ from the wheel speed, low-pass filtered (thesis-notes.md: not raw a_x).
-  const double raw_vdot = (in.v_mps - last_v_) / dt;
+  const double raw_vdot = (in.v_mps - v_prev) / dt;
   last_v_ = in.v_mps;
   const double a = dt / (tuning_.acceleration_filter_time_constant_s + dt);
   vdot_mps2_ += a * (raw_vdot - vdot_mps2_);
@@ -72,7 +163,8 @@ SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
   if (active_) {
     // Prediction, eq. 2.7 (explicit Euler of eq. 2.3 with a_x|k−1 as in eq. 2.4).
     const Eigen::Matrix2d A = systemMatrix(dt);
-    x_ = A * x_ + inputMatrix(dt) * prev_ax_;
+    // u_s = a_x|k−1 less the offset b̂ (0 without GPS altitude).
+    x_ = A * x_ + inputMatrix(dt) * (prev_ax_ - xa_(B));
     Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
     Q(V, V) = tuning_.velocity_process_density_m2_per_s3 * dt;
     Q(PHI, PHI) = tuning_.slope_process_density_per_s * dt;
@@ -94,8 +186,8 @@ SlopeEstimate SlopeEstimator::step(const SlopeInput& in) {
     P_(V, PHI) = P_(PHI, V) = 0.0;
     innovation_ = 0.0;
   }
-  prev_ax_ = correctedAx(in);
-  return {slope_rad(), slope_variance_rad2(), active_};
+  prev_ax_ = ax_now;
+  return {slope_rad(), slope_variance_rad2(), active_, xa_(B)};
 }
 
 double pitchCompliance_rad_per_N(const VehicleParameters& vehicle) {

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <tuple>
 
 namespace ridescope::loads {
 namespace {
@@ -55,6 +57,184 @@ TEST(SlopeEstimator, PureAccelerationOnTheFlatGivesZeroSlope) {
   }
   EXPECT_TRUE(est.active());
   EXPECT_NEAR(est.slope_rad(), 0.0, 1e-3);
+}
+
+// ---- a_x offset from the GPS altitude -----------------------------------------------------
+
+// A straight road of constant grade α ridden at constant speed v, the IMU's a_x carrying a
+// constant offset b: a_x = g sin α + b, and the true altitude h = h_0 + v sin α t. The GPS
+// altitude is h plus a first-order Gauss–Markov error of std `gps_std_m` and 60 s (as the
+// simulator's), one fix every 0.1 s.
+struct GradeRide {
+  double alpha_rad;
+  double offset_mps2;
+  double v_mps = 15.0;
+  double gps_std_m = 0.0;
+  double h0_m = 500.0;
+  unsigned state = 12345u;  // a fixed linear congruential generator: the test is repeatable
+  double gps_error_m = 0.0;
+  int k = 0;
+
+  double gauss() {  // Box–Muller on the generator above
+    auto uniform = [this] {
+      state = state * 1664525u + 1013904223u;
+      return (static_cast<double>(state) + 1.0) / 4294967297.0;
+    };
+    const double u1 = uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  }
+  SlopeInput next(bool with_altitude = true) {
+    SlopeInput in{kDt, kG * std::sin(alpha_rad) + offset_mps2, v_mps, 0.0};
+    if (with_altitude && k % 10 == 0) {
+      const double phi = std::exp(-0.1 / 60.0);
+      gps_error_m = phi * gps_error_m + gps_std_m * std::sqrt(1.0 - phi * phi) * gauss();
+      in.altitude_m = h0_m + v_mps * std::sin(alpha_rad) * k * kDt + gps_error_m;
+    }
+    ++k;
+    return in;
+  }
+};
+
+TEST(SlopeEstimator, WithoutAltitudeAConstantOffsetReadsAsSlopeAsEq2_2To2_8Predict) {
+  // Without GPS altitude the offset is not observable: Φ settles at (g sin α + b) / g.
+  SlopeEstimator est;
+  GradeRide ride{std::atan(0.05), 0.08};
+  for (int n = 0; n < 6000; ++n) est.step(ride.next(false));
+  EXPECT_NEAR(est.phi(), std::sin(ride.alpha_rad) + 0.08 / kG, 1e-4);
+  EXPECT_FALSE(est.altitude_aided());
+  EXPECT_DOUBLE_EQ(est.ax_offset_mps2(), 0.0);
+}
+
+TEST(SlopeEstimator, WithoutAltitudeTheFilterIsEq2_7And2_8SampleForSample) {
+  // The thesis' filter written out from A_s, B_s, H_s against the estimator, on a ride with
+  // changing grade, speed and an on/off pause: identical while no altitude comes in.
+  SlopeEstimatorTuning tuning;
+  SlopeEstimator est(tuning);
+  Eigen::Vector2d x(10.0, 0.0);
+  Eigen::Matrix2d P = Eigen::Vector2d(tuning.initial_velocity_variance_m2_per_s2, tuning.initial_slope_variance)
+                          .asDiagonal();
+  double v = 10.0, prev_ax = 0.0;
+  for (int k = 0; k < 8000; ++k) {
+    const double alpha = 0.08 * std::sin(k * kDt / 15.0);
+    const double vdot = 0.2 * std::sin(k * kDt / 7.0);
+    const double ax = vdot + kG * std::sin(alpha) + 0.05;
+    const SlopeEstimate e = est.step({k == 0 ? 0.0 : kDt, ax, v, 0.0});
+    if (k > 0) {
+      ASSERT_TRUE(e.active || k * kDt < tuning.reactivation_delay_s + 0.5) << k;
+      if (e.active) {
+        x = SlopeEstimator::systemMatrix(kDt) * x + SlopeEstimator::inputMatrix(kDt) * prev_ax;
+        Eigen::Matrix2d Q = Eigen::Vector2d(tuning.velocity_process_density_m2_per_s3 * kDt,
+                                            tuning.slope_process_density_per_s * kDt)
+                                .asDiagonal();
+        P = SlopeEstimator::systemMatrix(kDt) * P * SlopeEstimator::systemMatrix(kDt).transpose() + Q;
+        const Eigen::RowVector2d H = SlopeEstimator::measurementMatrix();
+        const double S = (H * P * H.transpose())(0, 0) + tuning.velocity_noise_variance_m2_per_s2;
+        const Eigen::Vector2d K = P * H.transpose() / S;
+        x += K * (v - (H * x)(0));
+        P = (Eigen::Matrix2d::Identity() - K * H) * P;
+      } else {
+        x(0) = v;
+        P(0, 0) = tuning.velocity_noise_variance_m2_per_s2;
+        P(0, 1) = P(1, 0) = 0.0;
+      }
+      ASSERT_NEAR(est.phi(), x(1), 1e-12) << k;
+    }
+    prev_ax = ax;
+    v += vdot * kDt;
+  }
+  EXPECT_DOUBLE_EQ(est.ax_offset_mps2(), 0.0);
+}
+
+TEST(SlopeEstimator, ExactGpsAltitudeRevealsAConstantOffsetAndTheTrueGrade) {
+  // Closed form: the IMU altitude drifts from the GPS by b/g per metre travelled, all else
+  // exact, so b̂ → b and Φ → sin α.
+  SlopeEstimator est;
+  GradeRide ride{std::atan(0.05), 0.08};
+  for (int n = 0; n < 60000; ++n) est.step(ride.next());  // 10 min, 9 km
+  EXPECT_TRUE(est.altitude_aided());
+  EXPECT_NEAR(est.ax_offset_mps2(), 0.08, 0.002);
+  EXPECT_LT(est.ax_offset_std_mps2(), 0.01);
+  EXPECT_NEAR(est.phi(), std::sin(ride.alpha_rad), 0.0003);
+}
+
+TEST(SlopeEstimator, AWanderingGpsAltitudeErrorDoesNotLeakIntoTheOffset) {
+  // The GPS altitude with a 2 m, 60 s Gauss–Markov error: over 20 min (18 km) the offset is
+  // found within 0.01 m/s² (0.1 percentage points of grade), for either sign of b.
+  for (const double b : {0.06, -0.05}) {
+    SlopeEstimator est;
+    GradeRide ride{std::atan(-0.03), b, 15.0, 2.0};
+    for (int n = 0; n < 120000; ++n) est.step(ride.next());
+    EXPECT_NEAR(est.ax_offset_mps2(), b, 0.01) << b;
+    EXPECT_NEAR(est.phi(), std::sin(ride.alpha_rad), 0.001) << b;
+  }
+}
+
+TEST(SlopeEstimator, TheAltitudeRunsOnWhileTheSlopeFilterIsOff) {
+  // Accelerating up a 6 % grade (filter off: |v̇| above its threshold) the IMU altitude
+  // follows ∫ v (a_x − b − v̇)/g dt, so the offset learnt before still holds after it and
+  // the altitude state matches the true altitude gained meanwhile.
+  SlopeEstimator est;
+  const double alpha = std::atan(0.06), b = 0.07;
+  double v = 12.0, h = 100.0;
+  for (int k = 0; k < 90000; ++k) {
+    const double t = k * kDt;
+    const double vdot = (t > 600.0 && t < 610.0) ? 1.5 : (t > 610.0 && t < 620.0 ? -1.5 : 0.0);
+    SlopeInput in{kDt, vdot + kG * std::sin(alpha) + b, v, 0.0};
+    if (k % 10 == 0) in.altitude_m = h;
+    est.step(in);
+    if (t > 601.0 && t < 620.0) {
+      EXPECT_FALSE(est.active()) << t;
+    }
+    const double v_next = v + vdot * kDt;
+    h += 0.5 * (v + v_next) * std::sin(alpha) * kDt;
+    v = v_next;
+  }
+  EXPECT_NEAR(est.ax_offset_mps2(), b, 0.003);
+  EXPECT_NEAR(est.phi(), std::sin(alpha), 0.0005);
+  EXPECT_NEAR(est.altitude_state()(SlopeEstimator::H) + est.altitude_state()(SlopeEstimator::E), h, 0.5);
+}
+
+TEST(SlopeEstimator, AltitudePredictionIsTheModelAndAPATransposedPlusQ) {
+  // One prediction of the estimator against altitudeModel() and A_h P A_hᵀ + Q_h.
+  SlopeEstimatorTuning tuning;
+  SlopeEstimator est(tuning);
+  SlopeInput first{0.0, 0.3, 15.0, 0.0};
+  first.altitude_m = 640.0;
+  est.step(first);
+  SlopeInput fix{kDt, 0.4, 15.02, 0.0};
+  fix.altitude_m = 641.0;
+  for (int k = 0; k < 250; ++k) est.step(fix);  // a few updates: P is full
+  const SlopeEstimator::AltitudeState x0 = est.altitude_state();
+  const Eigen::Matrix3d P0 = est.altitude_covariance();
+  est.step({kDt, 0.55, 15.1, 0.0});  // no fix: prediction only
+  const double tau = tuning.gps_altitude_error_time_constant_s;
+  const Eigen::Vector3d x1 = SlopeEstimator::altitudeModel(x0, 0.55, 15.02, 15.1, kDt, tau);
+  const Eigen::Matrix3d A = SlopeEstimator::altitudeSystemMatrix(15.02, 15.1, kDt, tau);
+  Eigen::Matrix3d P1 = A * P0 * A.transpose();
+  P1(0, 0) += tuning.altitude_process_density_m2_per_s * kDt;
+  P1(1, 1) += tuning.ax_offset_process_density_m2_per_s5 * kDt;
+  P1(2, 2) += tuning.gps_altitude_error_std_m * tuning.gps_altitude_error_std_m * (1.0 - A(2, 2) * A(2, 2));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(est.altitude_state()(i), x1(i), 1e-12) << i;
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(est.altitude_covariance()(i, j), P1(i, j), 1e-15) << i << "," << j;
+  }
+}
+
+TEST(SlopeEstimator, AltitudeSystemMatrixMatchesCentralDifferences) {
+  const SlopeEstimator::AltitudeState x(432.0, 0.04, 1.3);
+  for (const auto& [ax, v0, v1] : {std::tuple{0.8, 12.0, 12.02}, std::tuple{-1.2, 25.0, 24.9}}) {
+    const Eigen::Matrix3d A = SlopeEstimator::altitudeSystemMatrix(v0, v1, kDt, 60.0);
+    for (int j = 0; j < 3; ++j) {
+      const double h = 1e-4;
+      SlopeEstimator::AltitudeState xp = x, xm = x;
+      xp(j) += h;
+      xm(j) -= h;
+      const Eigen::Vector3d d = (SlopeEstimator::altitudeModel(xp, ax, v0, v1, kDt, 60.0) -
+                                 SlopeEstimator::altitudeModel(xm, ax, v0, v1, kDt, 60.0)) / (2.0 * h);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(A(i, j), d(i), 1e-9) << i << "," << j;
+    }
+  }
+  EXPECT_EQ(SlopeEstimator::altitudeMeasurementMatrix(), Eigen::RowVector3d(1.0, 0.0, 1.0));
 }
 
 TEST(SlopeEstimator, StrongAccelerationSwitchesOffAndHoldsTheLastValue) {

@@ -15,6 +15,7 @@
 #include "ridescope/engine/vehicle.h"
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -46,6 +47,9 @@ struct LoadsInput {
   OnboardSample onboard;  // its slope_rad and mass_kg are filled by the chain
   double yaw_rate_radps = 0.0;
   double engine_speed_rpm = -1.0;  // negative: not logged
+  // GPS altitude (channels.md `alt`), NaN between fixes or not logged: with it the slope
+  // estimator learns the IMU's a_x offset (SlopeEstimator, header comment).
+  double altitude_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LoadsOutput {

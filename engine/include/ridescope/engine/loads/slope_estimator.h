@@ -25,10 +25,30 @@
 // input the specific force with that pitch removed, (a_x − g C κ v²) / (1 + m g C), and
 // eq. 2.2–2.8 hold as printed. C = 0 is the thesis' rigid motorcycle; pitchCompliance()
 // gives C from the vehicle's springs.
+//
+// Offset of a_x (an extension of eq. 2.2–2.8, not in the thesis). A real IMU has a constant
+// offset b on a_x (mounting, calibration), and the filter of eq. 2.2–2.8 cannot tell it
+// from slope: Φ settles at sin α + b/g (0.05 m/s² read as 0.5 percentage points of grade,
+// which over a mountain road is metres of elevation and, through eq. 2.17, a few per cent of
+// mass). The speed alone cannot see b; the GPS altitude can, over a long horizon. When a
+// ride carries GPS altitude (SlopeInput::altitude_m finite at the fixes, channels.md `alt`),
+// a second linear KF runs beside the first on x_h = (h, b, e):
+//   h_k = h_k−1 + s v̄ (a_x|k − b)/g − (v_k² − v_k−1²)/(2g),   v̄ = (v_k−1 + v_k)/2,
+//   b_k = b_k−1 + q_b,   e_k = exp(−s/τ) e_k−1 + q_e,   z_h = h + e + r_h (the GPS altitude).
+// The altitude model is eq. 2.1 integrated along the road, ḣ = v sin α = v (a_x − b − v̇)/g,
+// with the v̇ term integrated exactly (v v̇ = d(v²/2)/dt): it needs no differentiated speed
+// and holds in curves and under braking too, so h runs on while the slope filter is off.
+// e is the GPS altitude's slowly wandering error (first-order Gauss–Markov, τ and its std
+// from the tuning), so that a GPS error lasting a minute is not read as offset; b is learnt
+// from how the IMU's altitude drifts from the GPS over kilometres. The slope filter then
+// takes a_x − b̂ as its input u_s of eq. 2.7, and eq. 2.2–2.8 hold as printed. Without GPS
+// altitude (NaN), b̂ stays 0 and the filter is the thesis' one, sample for sample.
 
 #include "ridescope/engine/vehicle.h"
 
 #include <Eigen/Core>
+
+#include <limits>
 
 namespace ridescope::loads {
 
@@ -57,6 +77,25 @@ struct SlopeEstimatorTuning {
   // m and κ of the pitch correction: the mass the load transfer acts on and the drag.
   double compliance_mass_kg = 330.0;
   double compliance_drag_kg_per_m = 0.0;
+
+  // The a_x offset from the GPS altitude (see above); used only on rides with altitude.
+  // Initial standard deviation of the offset b around 0 (a consumer IMU's offset is a few
+  // hundredths of g at most).
+  double ax_offset_initial_std_mps2 = 0.1;
+  // Random walk of b as a spectral density (Var q_b = density · s): how fast the offset may
+  // drift (temperature). 1e-8 lets it wander about 0.006 m/s² in an hour.
+  double ax_offset_process_density_m2_per_s5 = 1e-8;
+  // Random walk of the IMU altitude h (Var = density · s): a_x noise integrated with v, the
+  // pitch left over while braking and accelerating.
+  double altitude_process_density_m2_per_s = 0.01;
+  // The GPS altitude error e: stationary standard deviation and correlation time of its
+  // slow part (Gauss–Markov), and the white noise of one fix.
+  double gps_altitude_error_std_m = 3.0;
+  double gps_altitude_error_time_constant_s = 60.0;
+  double gps_altitude_noise_std_m = 0.5;
+  // At most one GPS altitude per this interval is used: fixes closer together (10 Hz GPS,
+  // an altitude interpolated onto every sample) carry no independent news.
+  double gps_altitude_update_interval_s = 1.0;
 };
 
 // C = h / p² · (1/k_ft + 1/k_rr) (wheel rates of Table 3.2): the pitch of the body on its
@@ -71,12 +110,16 @@ struct SlopeInput {
   double ax_mps2 = 0.0;           // a_x, IMU, vehicle X
   double v_mps = 0.0;             // v, ABS
   double yaw_rate_radps = 0.0;    // ω_z, IMU
+  // GPS altitude (channels.md `alt`) at this sample; NaN between fixes and on rides without
+  // GPS (then the filter is the thesis' one).
+  double altitude_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SlopeEstimate {
   double slope_rad = 0.0;
   double slope_variance_rad2 = 0.0;
   bool active = false;
+  double ax_offset_mps2 = 0.0;  // b̂, 0 without GPS altitude
 };
 
 class SlopeEstimator {
@@ -107,6 +150,27 @@ class SlopeEstimator {
   bool conditions_met() const { return conditions_met_; }  // before the reactivation delay
   const SlopeEstimatorTuning& tuning() const { return tuning_; }
 
+  // The a_x offset from the GPS altitude (0 and its initial std until the first fix).
+  static constexpr int H = 0;   // altitude state indices of x_h: IMU altitude h, m
+  static constexpr int B = 1;   // offset b of a_x, m/s²
+  static constexpr int E = 2;   // GPS altitude error e, m
+  using AltitudeState = Eigen::Vector3d;
+  using AltitudeCovariance = Eigen::Matrix3d;
+  bool altitude_aided() const { return alt_initialised_; }
+  double ax_offset_mps2() const { return xa_(B); }
+  double ax_offset_std_mps2() const;
+  const AltitudeState& altitude_state() const { return xa_; }
+  const AltitudeCovariance& altitude_covariance() const { return Pa_; }
+  double altitude_innovation_m() const { return altitude_innovation_; }
+
+  // The altitude model (see the header comment): x_h|k from x_h|k−1 with a_x|k (corrected
+  // for pitch) and the speeds v_k−1, v_k; its system matrix A_h = ∂f_h/∂x_h, and H_h.
+  static AltitudeState altitudeModel(const AltitudeState& x, double ax_mps2, double v_prev_mps, double v_mps,
+                                     double dt_s, double gps_error_time_constant_s);
+  static Eigen::Matrix3d altitudeSystemMatrix(double v_prev_mps, double v_mps, double dt_s,
+                                              double gps_error_time_constant_s);
+  static Eigen::RowVector3d altitudeMeasurementMatrix();
+
   // The model of eq. 2.7–2.8, for tests and views.
   static Eigen::Matrix2d systemMatrix(double dt_s);   // A_s
   static Eigen::Vector2d inputMatrix(double dt_s);    // B_s
@@ -114,6 +178,7 @@ class SlopeEstimator {
 
  private:
   double correctedAx(const SlopeInput& in) const;
+  void stepAltitude(const SlopeInput& in, double ax_corrected, double v_prev);
 
   SlopeEstimatorTuning tuning_;
   State x_;
@@ -126,6 +191,14 @@ class SlopeEstimator {
   double vdot_mps2_ = 0.0;
   double innovation_ = 0.0;
   double prev_ax_ = 0.0;
+  // Altitude filter.
+  AltitudeState xa_;
+  AltitudeCovariance Pa_;
+  bool alt_initialised_ = false;
+  double since_alt_update_s_ = 0.0;
+  double altitude_innovation_ = 0.0;
+  double gm_dt_s_ = -1.0;  // exp(−s/τ) of the GPS error for the last s
+  double gm_phi_ = 1.0;
 };
 
 }  // namespace ridescope::loads
