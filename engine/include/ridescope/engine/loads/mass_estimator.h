@@ -73,8 +73,12 @@ struct MassEstimatorTuning {
   double traction_force_relative_std = 0.05;  // q_m1, fraction of F_T
   double wind_speed_std_mps = 1.0;            // q_m2
   double slope_std_rad = 0.01;                // q_m3
-  // q_m4 as a spectral density: Var q_m4 = density · s (random walk of Θ).
-  double reciprocal_mass_density_per_kg2_s = 1e-10;
+  // q_m4 as a spectral density: Var q_m4 = density · s (random walk of Θ), over valid-event
+  // time. The mass changes while riding only as fuel burns (some 20 kg a tank, three hours,
+  // a fifth of it in valid events: (20/330²)² / 2000 s ≈ 1.5e-11); a new load comes at a
+  // standstill, where the filter re-opens (reopen_after_standstill_s). 1e-10 let Θ follow
+  // each event's own error (held slope, wind) by ±5 % on the mass ride of Figure 2.11.
+  double reciprocal_mass_density_per_kg2_s = 1e-11;
   // R_m: variance of the measured speed (as R_s of the slope estimator).
   double velocity_noise_variance_m2_per_s2 = 0.01;
   // Initial standard deviation of Θ around 1/m_0.
