@@ -13,6 +13,7 @@ add_library(ridescope_engine
   src/road/iri.cpp
   src/road/curve_estimator.cpp
   src/road/hilliness.cpp
+  src/road/roughness_estimator.cpp
   src/sample_vector.cpp
   src/vehicle.cpp
   src/sim/scenario.cpp

@@ -5,11 +5,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include "ridescope/engine/road/iri.h"
 #include "ridescope/engine/road/profile_generator.h"
 #include "ridescope/engine/road/road_psd.h"
+#include "ridescope/engine/road/roughness_estimator.h"
+#include "ridescope/engine/road/curve_estimator.h"
+#include "ridescope/engine/road/hilliness.h"
+#include "../engine/model/test_vehicle.h"
 
 namespace {
 
@@ -58,6 +64,38 @@ void BM_ClassifyOneSecondWindow(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ClassifyOneSecondWindow)->Unit(benchmark::kMicrosecond);
+
+// The online estimator of Figure 3.7: 100 samples of both wheels' travel in, one window
+// classified (issue target: ≤ 20 µs per window on one core). The vehicle is Table 3.2's.
+void BM_RoughnessWindowBothWheels(benchmark::State& state) {
+  RoughnessEstimator estimator(ridescope::testing::table32Vehicle(), 100.0);
+  const auto z = generateProfile(RoadClass::C, 20.0, 0.2, 7);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    std::optional<RoughnessWindow> w;
+    for (std::size_t i = 0; i < 100; ++i, ++k) {
+      w = estimator.step({0.01, 20.0, 0.5 * z[k % z.size()], 0.4 * z[(k + 37) % z.size()], 0.0});
+    }
+    benchmark::DoNotOptimize(w);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RoughnessWindowBothWheels)->Unit(benchmark::kMicrosecond);
+
+// Curves and hilliness per sample, beside it.
+void BM_CurvesAndHillinessPerSample(benchmark::State& state) {
+  CurveEstimator curves;
+  HillinessCounter hills;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const double roll = 0.4 * std::sin(0.001 * static_cast<double>(k++));
+    benchmark::DoNotOptimize(curves.step({0.01, 15.0, roll}));
+    hills.step(0.15, 0.05 * roll);
+  }
+  benchmark::DoNotOptimize(hills.hp_m());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CurvesAndHillinessPerSample);
 
 void BM_ClassifyProfile1km(benchmark::State& state) {
   const auto z = generateProfile(RoadClass::C, 1000.0, 0.01, 42);

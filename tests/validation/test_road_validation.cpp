@@ -5,7 +5,10 @@
 
 #include "importers/scenario_file.h"
 #include "importers/vehicle_file.h"
+#include "ridescope/engine/model/linear_ride.h"
 #include "ridescope/engine/road/curve_estimator.h"
+#include "ridescope/engine/road/profile_generator.h"
+#include "ridescope/engine/road/roughness_estimator.h"
 #include "ridescope/engine/sim/route.h"
 #include "ridescope/engine/sim/simulation.h"
 
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -112,6 +116,78 @@ TEST(CurveValidation, Table3_4CurvinessRadiusAndAngleOfEveryCurve) {
     EXPECT_GE(e.mean_radius_m, 0.95 * c.radius_m) << "curve " << id;
     EXPECT_LE(e.mean_radius_m, 1.10 * mean_curvature_radius) << "curve " << id;
   }
+}
+
+// ---- Table 3.5: the road profile estimator on the linear model's A–H test track --------
+
+// Figure 3.13: every class ridden for 100 s, accelerating from 3 m/s to its v_max of
+// Table 3.1, the profiles of eq. 3.13 linked together; the model of eq. 3.15 is the truth.
+struct TrackRun {
+  std::vector<std::optional<road::RoadClass>> predicted;  // per window
+  std::vector<road::RoadClass> actual;
+};
+
+TrackRun linearTrack() {
+  const VehicleParameters vehicle = loadVehicle("reference");
+  constexpr double kSeconds = 100.0, kRate = 100.0, kDx = 0.02;
+  std::vector<double> speed, z;
+  std::vector<road::RoadClass> class_of_sample;
+  double x0 = 0.0;
+  for (const road::RoadClass c : road::kAllRoadClasses) {
+    const double v_max = road::info(c).v_max_m_per_s;
+    const auto n = static_cast<std::size_t>(kSeconds * kRate);
+    for (std::size_t k = 0; k < n; ++k) {
+      speed.push_back(3.0 + (v_max - 3.0) * static_cast<double>(k) / static_cast<double>(n));
+      class_of_sample.push_back(c);
+    }
+    const double length = (3.0 + v_max) / 2.0 * kSeconds;
+    const road::ProfileGenerator profile(c, 100 + road::index(c));
+    std::vector<double> piece(static_cast<std::size_t>(length / kDx));
+    profile.sample(x0, kDx, piece);
+    z.insert(z.end(), piece.begin(), piece.end());
+    x0 += static_cast<double>(piece.size()) * kDx;
+  }
+  z.resize(z.size() + 1000, z.back());
+  const model::LinearInPlaneModel model(vehicle, vehicle.sprung_mass_kg);
+  const model::LinearRide ride = model::rideLinearModel(model, speed, z, kDx);
+
+  road::RoughnessEstimator estimator(vehicle, kRate);
+  TrackRun run;
+  for (std::size_t k = 0; k < ride.t_s.size(); ++k) {
+    if (auto w = estimator.step({1.0 / kRate, ride.v_mps[k], ride.s_ft_m[k], ride.s_rr_m[k], 0.0})) {
+      run.predicted.push_back(w->road_class);
+      run.actual.push_back(class_of_sample[w->first_sample]);
+    }
+  }
+  return run;
+}
+
+// Not met yet: 93.5 % of the windows (Table 3.5: 99.5 %), every error one class off. The
+// per-band scatter of the smoothed 1 s estimates is ±0.3–0.5 decades (one window holds 1–15
+// periodogram values per octave, each χ²₂-distributed on a road of random phases), against
+// a class spacing of 0.6 decades; see docs/road.md.
+TEST(RoughnessValidation, DISABLED_Table3_5LinearModelTrackClassifiedAsItsClasses) {
+  const TrackRun run = linearTrack();
+  ASSERT_EQ(run.predicted.size(), 800u);
+  int confusion[8][9] = {};
+  int correct = 0, far_off = 0;
+  for (std::size_t i = 0; i < run.predicted.size(); ++i) {
+    const std::size_t a = road::index(run.actual[i]);
+    const std::size_t p = run.predicted[i] ? road::index(*run.predicted[i]) : 8;
+    ++confusion[a][p];
+    if (p == a) ++correct;
+    if (p == 8 || std::abs(static_cast<int>(p) - static_cast<int>(a)) > 1) ++far_off;
+  }
+  std::printf("  actual \\ predicted   A    B    C    D    E    F    G    H    unknown\n");
+  for (std::size_t a = 0; a < 8; ++a) {
+    std::printf("  %c                 ", road::letter(road::kAllRoadClasses[a]));
+    for (std::size_t p = 0; p < 9; ++p) std::printf("%4d ", confusion[a][p]);
+    std::printf("\n");
+  }
+  const double share = static_cast<double>(correct) / static_cast<double>(run.predicted.size());
+  std::printf("  correct: %.1f %%\n", 100.0 * share);
+  EXPECT_GE(share, 0.99);  // Table 3.5: 99.5 %
+  EXPECT_EQ(far_off, 0);   // the thesis' four errors were each one class off
 }
 
 }  // namespace

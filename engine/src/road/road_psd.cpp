@@ -200,6 +200,7 @@ OctavePsd smoothOctavePoints(std::span<const double> n_cpm, std::span<const doub
     const OctaveBand& band = bands[b];
     result.n_c_cpm[b] = band.n_c_cpm;
     double wsum = 0.0, gsum = 0.0;
+    std::size_t count = 0;
     for (std::size_t k = 0; k < points; ++k) {
       const double n = n_cpm[k];
       if (!(n >= band.n_lo_cpm && n < band.n_hi_cpm) || !std::isfinite(gd_m3[k])) continue;
@@ -208,9 +209,10 @@ OctavePsd smoothOctavePoints(std::span<const double> n_cpm, std::span<const doub
       const double wk = std::exp(-0.5 * t * t);
       wsum += wk;
       gsum += wk * gd_m3[k];
+      ++count;
     }
     result.gd_m3[b] = wsum > 0.0 ? gsum / wsum : kNaN;
-    result.used[b] = wsum > 0.0 && result.gd_m3[b] > 0.0 &&
+    result.used[b] = wsum > 0.0 && result.gd_m3[b] > 0.0 && count >= options.min_points_per_band &&
                      band.n_c_cpm >= options.n_min_cpm && band.n_c_cpm <= options.n_max_cpm;
     if (!result.used[b]) continue;
     ++result.bands_used;

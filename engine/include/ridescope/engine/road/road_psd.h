@@ -104,6 +104,9 @@ struct OctaveOptions {
   double sigma_octaves = 0.25;     // Gaussian weight width in log2(n)
   double n_min_cpm = kIsoBandMin_cpm;  // evaluation range: bands with n_c inside are used
   double n_max_cpm = kIsoBandMax_cpm;
+  // A band is used only with at least this many PSD values in it: a band that holds one
+  // periodogram value carries its χ²₂ scatter (±0.56 decades) into eq. 3.33 unsmoothed.
+  std::size_t min_points_per_band = 1;
 };
 
 struct OctavePsd {
