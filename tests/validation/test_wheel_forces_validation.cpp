@@ -9,6 +9,9 @@
 // estimator. The estimates are shifted back onto the input time base by the chain's delay
 // (estimateWheelForces) before they are compared.
 //
+// The same comparison runs over the product's chain (LoadsChain: slope and mass from their
+// estimators) for the acceptance on what the product computes.
+//
 // Pseudo-damage: the rainflow counter of rainflow.h (four-point method, 100 bins over the
 // common range of truth and estimate, residue repeated) and eq. 2.56 with β = 5
 // (damage.h). Acceptance, the product's: d_truth / d_estimated within [0.90, 1.10] for
@@ -17,6 +20,7 @@
 #include "importers/scenario_file.h"
 #include "importers/vehicle_file.h"
 #include "ridescope/engine/loads/damage.h"
+#include "ridescope/engine/loads/loads_chain.h"
 #include "ridescope/engine/loads/rainflow.h"
 #include "ridescope/engine/loads/wheel_forces.h"
 #include "ridescope/engine/sim/simulation.h"
@@ -73,6 +77,7 @@ std::vector<loads::OnboardSample> onboardSamples(const Ride& ride) {
   const auto te = channel(ride, "Te"), gear = channel(ride, "gear");
   const auto w_ft = channel(ride, "omega_ft"), w_rr = channel(ride, "omega_rr");
   const auto slope = channel(ride, "true_slope"), mass = channel(ride, "true_mass");
+  const auto pitch_rate = channel(ride, "pitch_rate"), n_engine = channel(ride, "n_engine");
   std::vector<loads::OnboardSample> out(v.size());
   for (std::size_t k = 0; k < v.size(); ++k) {
     loads::OnboardSample& s = out[k];
@@ -91,7 +96,33 @@ std::vector<loads::OnboardSample> onboardSamples(const Ride& ride) {
     s.omega_rr_radps = w_rr[k];
     s.slope_rad = slope[k];  // the truth: this test checks the wheel force model alone
     s.mass_kg = mass[k];
+    s.pitch_rate_radps = pitch_rate[k];
+    s.engine_speed_rpm = n_engine[k];
   }
+  return out;
+}
+
+// The product's chain (loads_chain.h) over the same ride, fed as the analysis feeds it: the
+// slope and the mass from their estimators, not from the truth.
+std::vector<loads::WheelForces> productChainForces(const Ride& ride, const VehicleParameters& vehicle, double rate_hz) {
+  loads::LoadsChain chain(vehicle, rate_hz);
+  const std::vector<loads::OnboardSample> samples = onboardSamples(ride);
+  const auto yaw = channel(ride, "yaw_rate");
+  std::vector<loads::WheelForces> out(samples.size());
+  const auto store = [&out](const loads::WheelForces& f) {
+    if (f.index >= 0 && static_cast<std::size_t>(f.index) < out.size()) out[static_cast<std::size_t>(f.index)] = f;
+  };
+  loads::LoadsInput in;
+  in.dt_s = 1.0 / rate_hz;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    in.onboard = samples[k];
+    in.onboard.slope_rad = in.onboard.mass_kg = 0.0;  // filled by the chain
+    in.yaw_rate_radps = yaw[k];
+    in.engine_speed_rpm = samples[k].engine_speed_rpm;
+    const loads::LoadsOutput o = chain.push(in);
+    if (o.forces) store(*o.forces);
+  }
+  for (const loads::WheelForces& f : chain.finish()) store(f);
   return out;
 }
 
@@ -181,9 +212,12 @@ class WheelForceValidation : public ::testing::Test {
     const auto samples = onboardSamples(result_->ride);
     forces_ = new std::vector<loads::WheelForces>(
         loads::estimateWheelForces(samples, *vehicle_, scenario.sample_rate_hz));
+    chain_forces_ = new std::vector<loads::WheelForces>(
+        productChainForces(result_->ride, *vehicle_, scenario.sample_rate_hz));
   }
   static void TearDownTestSuite() {
     delete forces_;
+    delete chain_forces_;
     delete result_;
     delete vehicle_;
   }
@@ -197,6 +231,12 @@ class WheelForceValidation : public ::testing::Test {
     for (const loads::WheelForces& w : *forces_) out.push_back(f(w));
     return out;
   }
+  static std::vector<double> chainEstimate(const std::function<double(const loads::WheelForces&)>& f) {
+    std::vector<double> out;
+    out.reserve(chain_forces_->size());
+    for (const loads::WheelForces& w : *chain_forces_) out.push_back(f(w));
+    return out;
+  }
   static std::vector<double> resultant(const char* fy, const char* fz) {
     const auto y = channel(result_->ride, fy), z = channel(result_->ride, fz);
     std::vector<double> out(y.size());
@@ -207,42 +247,46 @@ class WheelForceValidation : public ::testing::Test {
   static VehicleParameters* vehicle_;
   static sim::SimulationResult* result_;
   static std::vector<loads::WheelForces>* forces_;
+  static std::vector<loads::WheelForces>* chain_forces_;
 };
 
 VehicleParameters* WheelForceValidation::vehicle_ = nullptr;
 sim::SimulationResult* WheelForceValidation::result_ = nullptr;
 std::vector<loads::WheelForces>* WheelForceValidation::forces_ = nullptr;
+std::vector<loads::WheelForces>* WheelForceValidation::chain_forces_ = nullptr;
 
 TEST_F(WheelForceValidation, EstimatesLieOnTheInputTimeBase) {
   ASSERT_EQ(forces_->size(), result_->ride.find("v")->size());
   for (std::size_t k = 0; k < forces_->size(); ++k) ASSERT_EQ((*forces_)[k].index, static_cast<std::int64_t>(k));
 }
 
-// Measured with the thesis' model and filter settings (111-tap Hamming FIR at f_c = 6 Hz)
-// on this ride:
-//            RMS[N]  corr    d_truth/d_est
-//   FX_ft      5.1  0.9996   0.65
-//   FX_rr     35.2  0.985    0.64
-//   FY_ft     13.5  0.996
-//   FY_rr     18.1  0.995
-//   FZ_ft    142.0  0.905    (FYZ_ft: 142.6 N, 0.906, 1.00)
-//   FZ_rr    199.8  0.816    (FYZ_rr: 200.6 N, 0.817, 1.65)
-// What is missing, found on this ride (rear F_Z, RMS error 200 N, almost all of it above
-// f_c): the sprung mass' response above f_c, which the low-pass on a_z removes although the
-// suspension force carries it to the tyre (a full-band a_z: 175 N); the pitch inertia J θ̈/p
-// at the axles, which the COG's a_z cannot see and eq. 2.50–2.51 have no part for (with the
-// pitch rate ω_y of Table 2.1: 144 N); the noise of s̈ from the 0.1 mm travel sensor twice
-// differentiated (≈ 100 N RMS at the rear), which a low-pass on s̈ cannot remove without
-// removing the truth's content above 20 Hz too. F_X follows the truth closely (RMS 5 N and
-// 35 N) but the estimate is the more damaging one on both wheels. The largest differences
-// are short spikes of the wheel-dynamics parts, which take the unfiltered ω̇ of the ABS
-// speeds (Table 2.1): +98 N on the front where the truth is −17 N, −433 N on the rear
-// against −239 N while braking in third gear (the rotational mass of eq. 2.14 with the
-// engine's inertia, which the simulator's slipping clutch decouples below 1800 1/min).
-// The gap: measured d_truth/d_est = 1.00 (FYZ_ft), 1.65 (FYZ_rr), 0.65 (FX_ft), 0.64 (FX_rr)
-// against the product's [0.90, 1.10]. F_Z,rr misses the body's response above f_c (a_z
-// low-passed, no pitch-inertia term in eq. 2.50–2.51); F_X gains spikes from the unfiltered
-// wheel accelerations and the engine inertia while the clutch slips.
+// Measured on this ride (the wheel force model with the true slope and mass; in brackets
+// the product's chain with the estimators' slope and mass, LoadsChain):
+//            RMS[N]        corr     d_truth/d_est
+//   FX_ft      5.4 (5.8)   0.9996   0.88 (0.86)
+//   FX_rr     33.5 (33.6)  0.986    0.63 (0.62)
+//   FY_ft      9.1         0.998
+//   FY_rr     11.1         0.998
+//   FZ_ft     65.6 (99.3)  0.980
+//   FZ_rr     87.7 (146.6) 0.971
+//   FYZ_ft    66.0 (99.6)  0.980    1.05 (1.05)
+//   FYZ_rr    88.1 (146.9) 0.971    0.96 (0.96)
+// With the thesis' settings as they stood (a_z low-passed at f_c, no pitch inertia, 3-point
+// differences, the IMU's frame mean taken as sampled, the engine always coupled): F_Z RMS
+// 142 N and 200 N, d_truth/d_est 1.00, 1.65, 0.65, 0.68. What closed the gap on F_Z
+// (preprocessor.h, wheel_forces.h): a_z up to 30 Hz, the pitch inertia ±(J_s/p + m_un l) θ̈
+// from ω_y, the wheel travel band-passed 1–35 Hz, 5-point differences, and the IMU's half
+// sample of frame-mean lag lined up with the sampled signals (the largest single step).
+// F_X is still the more damaging one on both wheels: the damage of β = 5 is set by the
+// ride's three or four extreme values (the peaks of traction and braking), and there the
+// estimate differs from the truth by short spikes at the steps of the simulated rider's
+// commands: the brake pressure or the engine torque jumps within one 10 ms frame and the
+// tyre's slip relaxes in 2–15 ms, so the truth, sampled at the frame's end, is still on its
+// way while the rigid-wheel balance of eq. 2.54–2.55 is not; ω̇ of the ABS speeds (0.01 rad/s
+// quanta) adds ±30 N on the rear through the rotational mass of eq. 2.14 (5–10 kg m² in the
+// low gears). Near standstill the simulator widens the brake's ω_s with the brake moment
+// (SimExtras::kMaxSpinStiffness), which the estimate's fixed ω_s does not follow (−925 N
+// against −827 N at 0.6 rad/s).
 
 struct Row {
   std::string name;
@@ -286,15 +330,30 @@ TEST_F(WheelForceValidation, EveryComponentIsAlignedWithTheTruth) {
   }
 }
 
-// Disabled until the gap above is closed; the acceptance stays as the product needs it.
-TEST_F(WheelForceValidation, DISABLED_PseudoDamageRatiosMeetTheAcceptance) {
-  const std::vector<Row> rows = compareAll(truth, resultant, estimate);
+void expectAcceptance(const std::vector<Row>& rows, bool longitudinal) {
   for (const Row& r : rows) {
     EXPECT_GT(r.c.correlation, 0.9) << r.name;
-    if (!r.damage) continue;
+    if (!r.damage || (r.name.rfind("FX", 0) == 0) != longitudinal) continue;
     EXPECT_GE(r.c.ratio(), kLowerRatio) << r.name << ": d_truth/d_estimated";
     EXPECT_LE(r.c.ratio(), kUpperRatio) << r.name << ": d_truth/d_estimated";
   }
+}
+
+TEST_F(WheelForceValidation, PseudoDamageRatiosOfTheWheelLoadsMeetTheAcceptance) {
+  expectAcceptance(compareAll(truth, resultant, estimate), false);
+}
+
+TEST_F(WheelForceValidation, PseudoDamageRatiosOfTheWheelLoadsMeetTheAcceptanceOnTheProductChain) {
+  expectAcceptance(compareAll(truth, resultant, chainEstimate), false);
+}
+
+// Disabled until the F_X gap above is closed; the acceptance stays as the product needs it.
+TEST_F(WheelForceValidation, DISABLED_PseudoDamageRatiosOfTheLongitudinalForcesMeetTheAcceptance) {
+  expectAcceptance(compareAll(truth, resultant, estimate), true);
+}
+
+TEST_F(WheelForceValidation, DISABLED_PseudoDamageRatiosOfTheLongitudinalForcesMeetTheAcceptanceOnTheProductChain) {
+  expectAcceptance(compareAll(truth, resultant, chainEstimate), true);
 }
 
 }  // namespace

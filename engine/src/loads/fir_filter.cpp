@@ -1,5 +1,6 @@
 #include "ridescope/engine/loads/fir_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -57,6 +58,7 @@ FirFilter::FirFilter(FirType type, double cutoff_hz, double sample_rate_hz, int 
 FirFilter::FirFilter(std::vector<double> taps) : taps_(std::move(taps)) {
   if (taps_.empty()) throw std::invalid_argument("FIR filter: no taps");
   history_.assign(2 * taps_.size(), 0.0);
+  symmetric_ = std::equal(taps_.begin(), taps_.end(), taps_.rbegin());
 }
 
 double FirFilter::push(double x) {
@@ -73,6 +75,12 @@ double FirFilter::push(double x) {
   // history_[newest_ + k] = x[n − k]
   const double* h = history_.data() + newest_;
   double y = 0.0;
+  if (symmetric_) {  // h[k] = h[N − 1 − k]: half the multiplications
+    const std::size_t half = N / 2;
+    for (std::size_t k = 0; k < half; ++k) y += taps_[k] * (h[k] + h[N - 1 - k]);
+    if (N % 2 == 1) y += taps_[half] * h[half];
+    return y;
+  }
   for (std::size_t k = 0; k < N; ++k) y += taps_[k] * h[k];
   return y;
 }
@@ -88,7 +96,9 @@ Differentiator::Differentiator(double sample_rate_hz, int order, int points)
     : rate_hz_(sample_rate_hz), order_(order), points_(points) {
   if (!(sample_rate_hz > 0.0)) throw std::invalid_argument("Differentiator: the sample rate must be positive");
   if (order != 1 && order != 2) throw std::invalid_argument("Differentiator: order 1 or 2");
-  if (points != 3 && points != 5) throw std::invalid_argument("Differentiator: a stencil of 3 or 5 points");
+  if (points != 3 && points != 5 && !(points == 2 && order == 1)) {
+    throw std::invalid_argument("Differentiator: a stencil of 3 or 5 points (2 for the first order)");
+  }
 }
 
 double Differentiator::push(double x) {
@@ -98,7 +108,9 @@ double Differentiator::push(double x) {
   }
   // x_[i] = x[n − 1 − i]
   double y;
-  if (points_ == 3) {
+  if (points_ == 2) {  // (x[n] − x[n−1]) / Δt
+    y = (x - x_[0]) * rate_hz_;
+  } else if (points_ == 3) {
     y = order_ == 1 ? 0.5 * (x - x_[1]) * rate_hz_ : (x - 2.0 * x_[0] + x_[1]) * rate_hz_ * rate_hz_;
   } else if (order_ == 1) {  // (−x[n] + 8 x[n−1] − 8 x[n−3] + x[n−4]) / 12Δt, at n − 2
     y = (-x + 8.0 * x_[0] - 8.0 * x_[2] + x_[3]) * (rate_hz_ / 12.0);

@@ -48,6 +48,7 @@ LoadsOutput LoadsChain::push(const LoadsInput& in) {
   LoadsInput with = in;
   with.onboard.slope_rad = out.slope.slope_rad;
   with.onboard.mass_kg = out.mass_kg;
+  if (!(with.onboard.engine_speed_rpm >= 0.0)) with.onboard.engine_speed_rpm = in.engine_speed_rpm;  // the clutch
   last_ = with;
   any_ = true;
   const WheelForces f = forces_.push(with.onboard);

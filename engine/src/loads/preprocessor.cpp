@@ -34,11 +34,11 @@ double cutoff(double setting_hz, double fallback_hz, double rate_hz, const char*
   return f;
 }
 
-std::array<int, kChannels> arrivalDelays(int M, int D1, bool filter_omega, int estimator_delay) {
+std::array<int, kChannels> arrivalDelays(int M, int D1, int Dw, bool filter_omega, int estimator_delay) {
   std::array<int, kChannels> d{};  // unfiltered: 0
   d[kAx] = d[kAz] = d[kRollRate] = d[kPitchRate] = d[kTravelFt] = d[kTravelRr] = M;
   d[kRollAccel] = d[kPitchAccel] = d[kTravelAccelFt] = d[kTravelAccelRr] = M + D1;
-  d[kOmegaDotFt] = d[kOmegaDotRr] = (filter_omega ? M : 0) + D1;
+  d[kOmegaDotFt] = d[kOmegaDotRr] = (filter_omega ? M : 0) + Dw;
   d[kSlope] = d[kMass] = estimator_delay;
   return d;
 }
@@ -85,9 +85,9 @@ Preprocessor::Preprocessor(const VehicleParameters& vehicle, double sample_rate_
       d_pitch_rate_(sample_rate_hz, 1, settings.derivative_points),
       dd_s_ft_(sample_rate_hz, 2, settings.derivative_points),
       dd_s_rr_(sample_rate_hz, 2, settings.derivative_points),
-      d_omega_ft_(sample_rate_hz, 1, settings.derivative_points),
-      d_omega_rr_(sample_rate_hz, 1, settings.derivative_points),
-      buffer_(arrivalDelays((taps_ - 1) / 2, d_roll_rate_.delay_samples(), filter_omega_,
+      d_omega_ft_(sample_rate_hz, 1, settings.wheel_derivative_points),
+      d_omega_rr_(sample_rate_hz, 1, settings.wheel_derivative_points),
+      buffer_(arrivalDelays((taps_ - 1) / 2, d_roll_rate_.delay_samples(), d_omega_ft_.delay_samples(), filter_omega_,
                             settings.estimator_delay_samples)),
       in_(kChannels, 0.0),
       out_(kChannels, 0.0) {}

@@ -114,7 +114,12 @@ WheelForces WheelForceModel::compute(const PreprocessedSample& p) const {
 
   LongitudinalParts& xf = out.front.x;
   xf.traction_N = 0.0;
-  xf.wheel_dynamics_N = -v.wheel_inertia_front_kgm2 * p.omega_dot_ft_radps2 / rf;
+  // A wheel at rest does not accelerate: the difference quotient of the sample where the
+  // held brakes stop it is the stop itself.
+  const double moving = 1.0 - rest;
+  const double omega_dot_ft = moving * p.omega_dot_ft_radps2;
+  const double omega_dot_rr = moving * p.omega_dot_rr_radps2;
+  xf.wheel_dynamics_N = -v.wheel_inertia_front_kgm2 * omega_dot_ft / rf;
   xf.brake_N = -cap_ft * dir_ft + hold * share_ft;
   xf.rolling_resistance_N = -v.rolling_resistance * out.front.Fz_N * dir_ft;  // eq. 2.46
   LongitudinalParts& xr = out.rear.x;
@@ -124,7 +129,7 @@ WheelForces WheelForceModel::compute(const PreprocessedSample& p) const {
     const double n_wheel = std::abs(p.omega_rr_radps) * *i_t * v.final_drive_ratio * 60.0 / (2.0 * std::numbers::pi);
     engine_coupled = std::abs(p.engine_speed_rpm - n_wheel) <= set_.clutch_slip_tolerance * n_wheel;
   }
-  const TractionForce ft = tractionForce(v, p.Te_Nm, p.gear, p.omega_dot_rr_radps2, engine_coupled);
+  const TractionForce ft = tractionForce(v, p.Te_Nm, p.gear, omega_dot_rr, engine_coupled);
   xr.traction_N = ft.steady_state_N;
   xr.wheel_dynamics_N = ft.rotational_mass_N;
   xr.brake_N = -cap_rr * dir_rr + hold * (1.0 - share_ft);

@@ -495,13 +495,14 @@ TEST(WheelForces, ASlippingClutchLeavesTheEngineInertiaOut) {
   p.omega_dot_rr_radps2 = omega_dot;
   const double n_wheel = 20.0 * i_tf * 60.0 / (2.0 * kPi);
   const WheelForceModel model(v);
-  p.engine_speed_rpm = n_wheel * 1.01;  // within the tolerance
-  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged, 1e-9);
+  const double rolling = 20.0 / std::hypot(20.0, 0.5);  // the wheel-at-rest fade (header)
+  p.engine_speed_rpm = n_wheel * 1.002;  // within the tolerance of 0.5 %
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged * rolling, 1e-9);
   p.engine_speed_rpm = 1800.0;  // the engine held at the clutch's speed above the wheel's
-  ASSERT_GT(1800.0, n_wheel * 1.05);
-  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -slipping, 1e-9);
+  ASSERT_GT(1800.0, n_wheel * 1.005);
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -slipping * rolling, 1e-9);
   p.engine_speed_rpm = -1.0;  // not logged: coupled
-  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged, 1e-9);
+  EXPECT_NEAR(model.compute(p).rear.x.wheel_dynamics_N, -engaged * rolling, 1e-9);
 }
 
 TEST(Preprocessor, LowPassedWheelSpeedsGiveTheDecelerationWithoutTheQuantisationNoise) {
@@ -554,6 +555,46 @@ TEST(Preprocessor, VerticalAccelerationKeepsTheWheelHopBandAboveTheCrossover) {
   PreprocessorSettings bad;
   bad.vertical_accel_cutoff_hz = 50.0;  // the Nyquist frequency
   EXPECT_THROW(Preprocessor(v, kRate, bad), std::invalid_argument);
+}
+
+TEST(WheelForces, AWheelAtRestAddsNoWheelDynamics) {
+  // The sample where the held brakes stop the wheel: ω drops to 0 and the difference
+  // quotient reads the stop, but a wheel at rest does not accelerate.
+  const VehicleParameters v = referenceLike();
+  PreprocessedSample p;
+  p.mass_kg = 330;
+  p.az_mps2 = kG;
+  p.gear = 1;
+  p.omega_ft_radps = p.omega_rr_radps = 0.0;
+  p.omega_dot_ft_radps2 = p.omega_dot_rr_radps2 = -30.0;
+  const WheelForces f = WheelForceModel(v).compute(p);
+  EXPECT_EQ(f.front.x.wheel_dynamics_N, 0.0);
+  EXPECT_EQ(f.rear.x.wheel_dynamics_N, 0.0);
+  // Rolling (ω ≫ ω_s) the part is the full −I ω̇ / r of eq. 2.55.
+  p.omega_ft_radps = p.omega_rr_radps = 500.0;
+  const double dir = 500.0 / std::hypot(500.0, 0.5);
+  EXPECT_NEAR(WheelForceModel(v).compute(p).front.x.wheel_dynamics_N,
+              v.wheel_inertia_front_kgm2 * 30.0 / v.wheel_radius_front_m * dir, 1e-9);
+}
+
+TEST(Differentiator, TheBackwardDifferenceIsTheMeanOverTheLastInterval) {
+  Differentiator d(kRate, 1, 2);
+  EXPECT_EQ(d.delay_samples(), 0);
+  EXPECT_EQ(d.push(3.0), 0.0);  // primed
+  EXPECT_NEAR(d.push(3.5), 50.0, 1e-12);
+  EXPECT_NEAR(d.push(3.5), 0.0, 1e-12);
+  EXPECT_THROW(Differentiator(kRate, 2, 2), std::invalid_argument);
+  // Through the preprocessor the wheel speed's step shows at the sample of the step, not
+  // half on the one before (a central difference).
+  Preprocessor pre(referenceLike(), kRate);
+  for (int k = 0; k < 300; ++k) {
+    OnboardSample s;
+    s.mass_kg = 330;
+    s.omega_ft_radps = k >= 150 ? 40.0 : 40.5;
+    const PreprocessedSample p = pre.push(s);
+    if (p.index == 149) EXPECT_EQ(p.omega_dot_ft_radps2, 0.0);
+    if (p.index == 150) EXPECT_NEAR(p.omega_dot_ft_radps2, -50.0, 1e-9);
+  }
 }
 
 TEST(WheelForces, BatchEstimatesLieOnTheInputTimeBase) {

@@ -64,6 +64,7 @@ class FirFilter {
   std::vector<double> history_;  // 2N: every sample is written twice for a contiguous dot product
   std::size_t newest_ = 0;
   bool primed_ = false;
+  bool symmetric_ = false;  // the taps read the same backwards: push() folds them
 };
 
 // Numerical derivative by central differences at a fixed sample rate. The 3-point stencils,
@@ -73,16 +74,19 @@ class FirFilter {
 // 100 Hz sampling. The 5-point stencils (−x[n] + 8 x[n−1] − 8 x[n−3] + x[n−4]) / 12Δt and
 // (−x[n] + 16 x[n−1] − 30 x[n−2] + 16 x[n−3] − x[n−4]) / 12Δt² (fourth-order accurate) are
 // the derivative at n − 2 (delay 2) and keep 0.98 at 20 Hz, 0.90 at 30 Hz. All stencils are
-// symmetric about their centre: no phase error beyond the delay. The first sample primes
-// the history (derivative 0).
+// symmetric about their centre: no phase error beyond the delay. The 2-point first
+// difference (x[n] − x[n−1]) / Δt is the mean derivative over the last sample interval
+// (delay 0 by this class' count; for a smooth signal it is the derivative at n − ½). The
+// first sample primes the history (derivative 0).
 class Differentiator {
  public:
+  // order 1 or 2; points 3 or 5 (or 2 for order 1).
   Differentiator(double sample_rate_hz, int order, int points = 3);
   double push(double x);
   void reset() { primed_ = false; }
   int order() const { return order_; }
   int points() const { return points_; }
-  int delay_samples() const { return points_ == 5 ? 2 : 1; }
+  int delay_samples() const { return points_ == 5 ? 2 : points_ == 3 ? 1 : 0; }
 
  private:
   double rate_hz_;

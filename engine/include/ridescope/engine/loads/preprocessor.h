@@ -21,9 +21,10 @@
 //   * ω̇_x = d/dt of the low-passed roll rate, for M_Roll of eq. 2.42 (delay M + d);
 //   * θ̈ = d/dt of the pitch rate ω_y (Table 2.1, low-pass at pitch_rate_cutoff_hz), for
 //     the pitch inertia of the sprung mass on the axles (wheel_forces.h; delay M + d);
-//   * ω̇_ft, ω̇_rr: central differences of the ABS wheel speeds, low-passed at
-//     wheel_speed_cutoff_hz when it is set, for the wheel dynamics of eq. 2.55 and the
-//     rotational mass of eq. 2.14 (delay M + d; unfiltered as in Table 2.1: d);
+//   * ω̇_ft, ω̇_rr: differences (wheel_derivative_points, delay d_w: 0 for the backward
+//     difference) of the ABS wheel speeds, low-passed at wheel_speed_cutoff_hz when it is
+//     set, for the wheel dynamics of eq. 2.55 and the rotational mass of eq. 2.14 (delay
+//     M + d_w; unfiltered as in Table 2.1: d_w);
 //   * v, φ, p, T_e, gear, n_e: unfiltered (delay 0);
 //   * slope α and mass m: from their estimators, which arrive estimator_delay_samples late.
 // The IMU's signals (a_x, a_z, ω_x, ω_y) are the means over their frame (imu_frame_mean):
@@ -105,10 +106,17 @@ struct PreprocessorSettings {
   double travel_highpass_hz = 1.0;
   double travel_lowpass_hz = 35.0;
   // Low-pass on the ABS wheel speeds before ω̇_ft, ω̇_rr are taken; 0: none (Table 2.1).
+  // A symmetric low-pass spreads the wheel's response to a step of the brake pressure or
+  // the engine torque onto the samples before the step, where the truth has none.
   double wheel_speed_cutoff_hz = 0.0;
   // Points of the central differences of every derivative (ω̇_x, θ̈, s̈, ω̇): 3 (delay 1) or
   // 5 (delay 2; keeps 90 % of s̈ at 30 Hz where 3 points keep 74 %, fir_filter.h).
   int derivative_points = 5;
+  // Points of the difference for ω̇_ft, ω̇_rr: 2, 3 or 5. 2: (ω[n] − ω[n−1]) / Δt, delay 0,
+  // the mean over the frame that ends at the sample, whose brake pressures and engine
+  // torque are the ones of that frame; a central difference takes in ω[n+1], i.e. the
+  // response to the next frame's commands (a spike of ±100–300 N at each step of them).
+  int wheel_derivative_points = 2;
   // Whether the IMU reports the mean over its frame (docs/simulator.md; so does an IMU
   // that averages an oversampled sensor): its signals then lag the sampled ones by half a
   // sample, and the IMU's low-passes have one tap fewer (even, group delay M − ½) so that

@@ -40,6 +40,9 @@
 //   * eq. 2.14: the engine's inertia turns with the rear wheel only while the clutch is
 //     engaged; with the engine speed logged, a clutch whose engine side runs more than
 //     WheelForceSettings::clutch_slip_tolerance off i_tf ω_rr slips and leaves I_e out.
+//   * eq. 2.55, 2.14: a wheel at rest (ω / √(ω² + ω_s²) → 0, below) does not accelerate;
+//     the wheel-dynamics parts fade out with it, so that the difference quotient of the
+//     sample where the held brakes stop the wheel adds no force.
 //   * eq. 2.46–2.49, 2.54–2.55: brake and rolling-resistance moments oppose the wheel's
 //     rotation; they act with the direction ω / √(ω² + ω_s²), so a wheel at rest carries no
 //     brake force from a held lever. At standstill the held brakes carry the slope force
@@ -128,7 +131,7 @@ struct WheelForceSettings {
   double spin_smoothing_radps = 0.5;
   // Relative difference |n_e − i_tf ω_rr| / (i_tf ω_rr) above which the clutch counts as
   // slipping and the engine's inertia as decoupled (eq. 2.14; needs n_e).
-  double clutch_slip_tolerance = 0.05;
+  double clutch_slip_tolerance = 0.005;
   // Whether F_Z and F_Y carry the pitch inertia of the sprung mass (pitch_N, needs ω_y).
   bool pitch_inertia = true;
 };
