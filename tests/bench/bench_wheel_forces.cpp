@@ -1,6 +1,7 @@
-// The wheel force chain of Figure 2.8 per sample: the preprocessor (five 111-tap FIR
-// filters at f_c = 6 Hz, 100 Hz, differentiators, the signal buffer) and the wheel force
-// model of eq. 2.38–2.55, on a synthetic ride signal.
+// The wheel force chain of Figure 2.8 per sample: the preprocessor (six FIR filters of
+// 110–111 taps at 100 Hz: a_x, ω_x at f_c = 6 Hz, a_z and ω_y at 30 Hz, the travels' band
+// 1–35 Hz; differentiators, the signal buffer) and the wheel force model of eq. 2.38–2.55,
+// on a synthetic ride signal.
 
 #include "importers/vehicle_file.h"
 #include "ridescope/engine/loads/wheel_forces.h"
