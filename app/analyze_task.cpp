@@ -24,7 +24,10 @@ AnalyzeTask::AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString
 bool AnalyzeTask::run(QString& error) {
   try {
     AnalysisOptions options;
-    options.vehicle = loadVehicle(vehicle_.toStdString());
+    // The vehicle and its estimators' tuning (vehicle.md): the file's `tuning` object.
+    VehicleFile vehicle = loadVehicleFile(vehicle_.toStdString());
+    options.vehicle = std::move(vehicle.vehicle);
+    options.loads = vehicle.tuning;
     const AnalysisResult result =
         analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
     notes_ = result.notes;

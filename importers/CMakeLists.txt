@@ -8,6 +8,7 @@ add_library(ridescope_importers
   profile_json.cpp
   series_csv.cpp
   vehicle_file.cpp
+  tuning_file.cpp
   scenario_file.cpp
   scenario_writer.cpp
   csv_table_writer.cpp

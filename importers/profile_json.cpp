@@ -11,6 +11,7 @@ QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& co
       {QStringLiteral("vehicle"), context.vehicle_name.isEmpty() ? QJsonValue() : QJsonValue(context.vehicle_name)},
       {QStringLiteral("input_sha256"), context.input_sha256},
   };
+  if (!context.tuning.isEmpty()) software.insert(QStringLiteral("tuning"), context.tuning);
   const RideSummary& s = result.summary;
   QJsonObject ride{
       {QStringLiteral("duration_s"), s.duration_s},

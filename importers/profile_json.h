@@ -16,6 +16,9 @@ struct ProfileContext {
   QString software_version;
   QString vehicle_name;  // empty while no vehicle file took part in the analysis
   QString input_sha256;
+  // The estimators' tuning the analysis used (tuningToJson, tuning_file.h); written as
+  // software.tuning when not empty.
+  QJsonObject tuning;
 };
 
 QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& context);

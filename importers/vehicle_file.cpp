@@ -1,6 +1,7 @@
 #include "importers/vehicle_file.h"
 
 #include "importers/resources.h"
+#include "importers/tuning_file.h"
 
 #include <QByteArray>
 #include <QDir>
@@ -102,14 +103,24 @@ std::string baseName(const std::string& path) {
   return QFileInfo(QFile::decodeName(QByteArray::fromStdString(path))).completeBaseName().toStdString();
 }
 
-VehicleParameters readFile(const std::string& path) {
+QByteArray readBytes(const std::string& path) {
   const QString file_name = QFile::decodeName(QByteArray::fromStdString(path));
   if (QFileInfo(file_name).isDir()) throw ImportError(path, "cannot open: it is a folder");
   QFile file(file_name);
   if (!file.open(QIODevice::ReadOnly)) throw ImportError(path, "cannot open: " + file.errorString().toStdString());
   const QByteArray bytes = file.readAll();
   if (file.error() != QFileDevice::NoError) throw ImportError(path, "cannot read: " + file.errorString().toStdString());
-  return parseVehicleJson(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), path);
+  return bytes;
+}
+
+std::string_view view(const QByteArray& bytes) {
+  return std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+}
+
+VehicleFile readFile(const std::string& path) {
+  const QByteArray bytes = readBytes(path);
+  const QString folder = QFileInfo(QFile::decodeName(QByteArray::fromStdString(path))).path();
+  return parseVehicleFile(view(bytes), path, QFile::encodeName(folder).toStdString());
 }
 
 }  // namespace
@@ -152,13 +163,41 @@ VehicleParameters parseVehicleJson(std::string_view json_text, const std::string
     vehicle.gear_ratios.push_back(gear_array.at(i).toDouble());
   }
 
-  // The estimators' settings (vehicle.md, "Estimator tuning") have a reader of their own;
-  // here only their shape is checked so that a typo does not pass unnoticed.
+  // The estimators' settings (vehicle.md, "Estimator tuning") have a reader of their own
+  // (parseVehicleFile); here only their shape is checked so that a typo does not pass
+  // unnoticed: an object, or the name of a file holding it.
   const QJsonValue tuning = root.value(qs(kTuningKey));
-  if (!tuning.isUndefined() && !tuning.isObject()) refuse(source_name, kTuningKey, "expected an object");
+  if (!tuning.isUndefined() && !tuning.isObject() && !tuning.isString()) {
+    refuse(source_name, kTuningKey, "expected an object (or the name of a file holding it)");
+  }
 
   if (const auto fault = checkVehicle(vehicle)) refuse(source_name, fault->key, fault->problem);
   return vehicle;
+}
+
+VehicleFile parseVehicleFile(std::string_view json_text, const std::string& source_name, const std::string& base_dir) {
+  VehicleFile file{parseVehicleJson(json_text, source_name), {}};
+  const QJsonValue tuning = parseObject(json_text, source_name).value(qs(kTuningKey));
+  if (tuning.isObject()) {
+    file.tuning = parseTuningObject(tuning.toObject(), source_name);
+  } else if (tuning.isString()) {
+    // A tuning file of its own: its root is the tuning object.
+    const QString name = tuning.toString();
+    const QString path = base_dir.empty() || QDir::isAbsolutePath(name)
+                             ? name
+                             : QDir(QFile::decodeName(QByteArray::fromStdString(base_dir))).filePath(name);
+    const std::string tuning_path = QFile::encodeName(path).toStdString();
+    const QByteArray bytes = readBytes(tuning_path);
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
+    if (error.error != QJsonParseError::NoError) {
+      const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
+      throw ImportError(tuning_path, lineOf(view(bytes), offset), "not JSON: " + error.errorString().toStdString());
+    }
+    if (!doc.isObject()) throw ImportError(tuning_path, "not a tuning file: expected a JSON object");
+    file.tuning = parseTuningObject(doc.object(), tuning_path);
+  }
+  return file;
 }
 
 bool isVehicleFilePath(const std::string& name_or_path) {
@@ -168,7 +207,9 @@ bool isVehicleFilePath(const std::string& name_or_path) {
           name_or_path.compare(name_or_path.size() - suffix.size(), suffix.size(), suffix) == 0);
 }
 
-VehicleParameters loadVehicle(const std::string& name_or_path) {
+VehicleParameters loadVehicle(const std::string& name_or_path) { return loadVehicleFile(name_or_path).vehicle; }
+
+VehicleFile loadVehicleFile(const std::string& name_or_path) {
   if (isVehicleFilePath(name_or_path)) return readFile(name_or_path);
 
   const std::string dir = vehiclePresetDirectory();

@@ -6,6 +6,7 @@
 #include "importers/profile_json.h"
 #include "importers/ride_loader.h"
 #include "importers/series_csv.h"
+#include "importers/tuning_file.h"
 #include "importers/vehicle_file.h"
 #include "ridescope/engine/analysis.h"
 
@@ -60,7 +61,10 @@ int analyzeCommand(const Context& ctx) {
 
   AnalysisOptions options;
   try {
-    options.vehicle = loadVehicle(a.value(QStringLiteral("--vehicle"), QStringLiteral("reference")).toStdString());
+    // The vehicle and its estimators' tuning (vehicle.md): the file's `tuning` object.
+    VehicleFile vehicle = loadVehicleFile(a.value(QStringLiteral("--vehicle"), QStringLiteral("reference")).toStdString());
+    options.vehicle = std::move(vehicle.vehicle);
+    options.loads = vehicle.tuning;
   } catch (const ImportError& e) {
     return ctx.fail(kExitBadInput, QString::fromStdString(e.what()));
   }
@@ -77,7 +81,8 @@ int analyzeCommand(const Context& ctx) {
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
   for (const std::string& note : result.notes) ctx.streams.err << "ridescope: note: " << note << '\n';
   const ProfileContext context{softwareVersion(), QString::fromStdString(options.vehicle->name),
-                               QString::fromStdString(loaded.ride.metadata.source_sha256)};
+                               QString::fromStdString(loaded.ride.metadata.source_sha256),
+                               result.loads ? tuningToJson(options.loads) : QJsonObject()};
   QJsonArray written;
   try {
     if (formats.contains(QStringLiteral("json"))) {

@@ -13,3 +13,5 @@ ridescope_gtest(test_sim_files SANITIZE
   SOURCES test_vehicle_file.cpp test_scenario_file.cpp
   LIBS ridescope::importers)
 ridescope_gtest(test_scenario_writer SANITIZE SOURCES test_scenario_writer.cpp LIBS ridescope::importers)
+# The estimators' tuning of a vehicle file (vehicle.md; docs/tuning.md is generated from it).
+ridescope_gtest(test_tuning_file SANITIZE SOURCES test_tuning_file.cpp LIBS ridescope::importers)

@@ -204,9 +204,11 @@ TEST(VehicleFile, UnknownKeysAreIgnored) {
 }
 
 TEST(VehicleFile, ATuningObjectIsAcceptedAndAnythingElseThereRefused) {
-  QJsonObject tuning{{QStringLiteral("tukey_taper"), 0.05}};
+  // Its keys are the tuning reader's (test_tuning_file.cpp); here only its shape counts.
+  QJsonObject tuning{{QStringLiteral("slope"), QJsonObject{{QStringLiteral("max_yaw_rate_radps"), 0.1}}}};
   EXPECT_NO_THROW(parseVehicleJson(variant(QStringLiteral("tuning"), tuning), "bike.json"));
-  EXPECT_EQ(refusalMessage(variant(QStringLiteral("tuning"), 0.05)), "key 'tuning': expected an object");
+  EXPECT_EQ(refusalMessage(variant(QStringLiteral("tuning"), 0.05)),
+            "key 'tuning': expected an object (or the name of a file holding it)");
 }
 
 TEST(VehicleFile, AMissingKeyIsNamed) {
