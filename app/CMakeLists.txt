@@ -17,6 +17,7 @@ add_library(ridescope_app STATIC
   cli/plot_command.cpp
   cli/simulate_command.cpp
   cli/rainflow_command.cpp
+  cli/validate_command.cpp
 )
 add_library(ridescope::app ALIAS ridescope_app)
 target_include_directories(ridescope_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@ add_library(ridescope_importers
   series_csv.cpp
   vehicle_file.cpp
   tuning_file.cpp
+  validation_scenarios.cpp
   scenario_file.cpp
   scenario_writer.cpp
   csv_table_writer.cpp

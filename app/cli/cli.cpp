@@ -42,7 +42,17 @@ std::vector<Command> makeCommands() {
        "(the ground truth). The same scenario gives the same files, byte for byte.",
        {names({"--out"}), {}},
        simulateCommand},
-      {"validate", "ridescope validate [loads|road|impacts|all] --out DIR", "", {}, {}},
+      {"validate", "ridescope validate [loads|road|impacts|all] --out DIR",
+       "Reruns the thesis' validations on the shipped simulated rides with the reference\n"
+       "motorcycle and its tuning, prints their tables and writes DIR/validation.json.\n"
+       "loads: the road slope on the proving ground's plateaus (Figure 2.9), the elevation of\n"
+       "the mountain ride (Figure 2.10), the mass with a passenger getting on (Figure 2.11) and\n"
+       "the pseudo-damage ratios of Table 2.2. road and impacts are not in this version; all\n"
+       "(the default) runs what this version has and names what it skipped.\n"
+       "Exit status 0 when every acceptance is met, 1 when one is not (the tables and the\n"
+       "file are written all the same).",
+       {names({"--out"}), {}},
+       validateCommand},
       {"rainflow", "ridescope rainflow FILE --column NAME [--bins N]",
        "Four-point rainflow counting (Clormann and Seeger, thesis section 2.3.5) of one column\n"
        "of a CSV file: a ride log, or a single series with a header row, counted in file order.\n"

@@ -43,5 +43,6 @@ int analyzeCommand(const Context& ctx);
 int plotCommand(const Context& ctx);
 int simulateCommand(const Context& ctx);
 int rainflowCommand(const Context& ctx);
+int validateCommand(const Context& ctx);
 
 }  // namespace ridescope::cli
