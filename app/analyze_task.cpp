@@ -11,9 +11,14 @@ Ride withEstimates(const Ride& ride, const AnalysisResult& result) {
   out.annotations = ride.annotations;
   for (const Channel& c : ride.channels()) out.addChannel(c);
   const TimeBase base = std::make_shared<const SampleVector>(toSamples(result.series.t_s));
-  for (const EstimatedSeries& e : result.estimates) {
-    if (out.has(e.name)) continue;  // a ride analysed before keeps its first estimates
-    out.addChannel(Channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived, Interpolation::Linear));
+  for (const auto* list : {&result.estimates, &result.details}) {
+    for (const EstimatedSeries& e : *list) {
+      if (out.has(e.name)) continue;  // a ride analysed before keeps its first estimates
+      // The estimator's on/off flags are held between samples, like the gear.
+      const bool flag = e.name == "mass_active" || e.name == "mass_converged";
+      out.addChannel(Channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived,
+                             flag ? Interpolation::Step : Interpolation::Linear));
+    }
   }
   return out;
 }
@@ -28,6 +33,7 @@ bool AnalyzeTask::run(QString& error) {
     VehicleFile vehicle = loadVehicleFile(vehicle_.toStdString());
     options.vehicle = std::move(vehicle.vehicle);
     options.loads = vehicle.tuning;
+    options.details = true;  // the views' slope band, mass pauses and force parts
     const AnalysisResult result =
         analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
     notes_ = result.notes;

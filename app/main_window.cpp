@@ -9,7 +9,9 @@
 #include "importers/vehicle_file.h"
 #include "widgets/channel_browser.h"
 #include "widgets/plot_area.h"
+#include "widgets/estimator_views.h"
 #include "widgets/plot_layout.h"
+#include "widgets/rainflow_view.h"
 #include "widgets/range_stats_panel.h"
 #include "widgets/ride_collection.h"
 #include "widgets/scenario_editor.h"
@@ -70,6 +72,28 @@ void MainWindow::createDocks() {
   stats_dock->setObjectName(QStringLiteral("StatisticsDock"));
   stats_dock->setWidget(stats_);
   addDockWidget(Qt::BottomDockWidgetArea, stats_dock);
+
+  // The load views of chapter 2: rainflow beside the plots, slope and mass below them.
+  rainflow_ = new RainflowView(plots_, rides_, this);
+  auto* rainflow_dock = new QDockWidget(tr("Rainflow"), this);
+  rainflow_dock->setObjectName(QStringLiteral("RainflowDock"));
+  rainflow_dock->setWidget(rainflow_);
+  addDockWidget(Qt::RightDockWidgetArea, rainflow_dock);
+  slope_ = new SlopeView(plots_, rides_, this);
+  auto* slope_dock = new QDockWidget(tr("Slope and elevation"), this);
+  slope_dock->setObjectName(QStringLiteral("SlopeDock"));
+  slope_dock->setWidget(slope_);
+  addDockWidget(Qt::BottomDockWidgetArea, slope_dock);
+  splitDockWidget(stats_dock, slope_dock, Qt::Horizontal);
+  mass_ = new MassView(plots_, rides_, this);
+  auto* mass_dock = new QDockWidget(tr("Mass convergence"), this);
+  mass_dock->setObjectName(QStringLiteral("MassDock"));
+  mass_dock->setWidget(mass_);
+  addDockWidget(Qt::BottomDockWidgetArea, mass_dock);
+  splitDockWidget(slope_dock, mass_dock, Qt::Horizontal);
+  resizeDocks({rainflow_dock}, {560}, Qt::Horizontal);
+  resizeDocks({stats_dock, slope_dock, mass_dock}, {440, 480, 480}, Qt::Horizontal);
+  resizeDocks({stats_dock}, {280}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {
@@ -119,7 +143,13 @@ void MainWindow::createActions() {
 
   QMenu* ride = menuBar()->addMenu(tr("&Ride"));
   QAction* estimate = ride->addAction(tr("&Estimate customer loads"), this, [this] {
-    if (active_ride_) controller_->analyze(active_ride_);
+    if (!active_ride_) return;
+    // The rainflow view recounts with the bins and residue the analysis counts with.
+    try {
+      rainflow_->setConfig(loadVehicleFile("reference").tuning);
+    } catch (const ImportError&) {
+    }
+    controller_->analyze(active_ride_);
   });
   estimate->setShortcut(Qt::CTRL | Qt::Key_E);
   estimate->setToolTip(tr("Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride "
@@ -180,6 +210,11 @@ void MainWindow::onRideOpened(int id) {
   if (plots_->plotCount() == 0 || ride->ride->has("slope_est")) {
     plots_->applyLayout(defaultLayout(*ride->ride), id);
     plots_->fitAll();
+  }
+  if (ride->ride->has("slope_est")) {  // the analysis finished: the load views show it
+    rainflow_->setRide(id);
+    slope_->setRide(id);
+    mass_->setRide(id);
   }
   setWindowTitle(tr("%1 — ridescope").arg(ride->name));
   rebuildRecentMenu();

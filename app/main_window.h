@@ -13,10 +13,13 @@ class QToolButton;
 namespace ridescope {
 
 class ChannelBrowser;
+class MassView;
 class PlotArea;
+class RainflowView;
 class RangeStatsPanel;
 class RideCollection;
 class RideController;
+class SlopeView;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -31,6 +34,10 @@ class MainWindow : public QMainWindow {
   PlotArea* plotArea() const { return plots_; }
   ChannelBrowser* channelBrowser() const { return browser_; }
   RangeStatsPanel* statsPanel() const { return stats_; }
+  // The load views of chapter 2, docked beside the plots; they show the ride last estimated.
+  RainflowView* rainflowView() const { return rainflow_; }
+  SlopeView* slopeView() const { return slope_; }
+  MassView* massView() const { return mass_; }
 
   bool saveLayout(const QString& path, QString* error = nullptr) const;
   bool loadLayout(const QString& path, QString* error = nullptr);
@@ -59,6 +66,9 @@ class MainWindow : public QMainWindow {
   PlotArea* plots_;
   ChannelBrowser* browser_ = nullptr;
   RangeStatsPanel* stats_ = nullptr;
+  RainflowView* rainflow_ = nullptr;
+  SlopeView* slope_ = nullptr;
+  MassView* mass_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

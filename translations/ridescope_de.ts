@@ -4,31 +4,31 @@
 <context>
     <name>PlotLayout</name>
     <message>
-        <source>"%1": missing; this is not a plot layout</source>
+        <source>&quot;%1&quot;: missing; this is not a plot layout</source>
         <translation>„%1“ fehlt; dies ist kein Diagrammlayout</translation>
     </message>
     <message>
-        <source>"%1": unknown layout schema "%2" (expected "%3")</source>
+        <source>&quot;%1&quot;: unknown layout schema &quot;%2&quot; (expected &quot;%3&quot;)</source>
         <translation>„%1“: unbekanntes Layout-Schema „%2“ (erwartet „%3“)</translation>
     </message>
     <message>
-        <source>"%1": expected "time" or "distance"</source>
+        <source>&quot;%1&quot;: expected &quot;time&quot; or &quot;distance&quot;</source>
         <translation>„%1“: „time“ oder „distance“ erwartet</translation>
     </message>
     <message>
-        <source>"%1": expected an array of plots</source>
+        <source>&quot;%1&quot;: expected an array of plots</source>
         <translation>„%1“: Liste von Diagrammen erwartet</translation>
     </message>
     <message>
-        <source>"%1": expected an object</source>
+        <source>&quot;%1&quot;: expected an object</source>
         <translation>„%1“: Objekt erwartet</translation>
     </message>
     <message>
-        <source>"%1": expected an array of channel names</source>
+        <source>&quot;%1&quot;: expected an array of channel names</source>
         <translation>„%1“: Liste von Kanalnamen erwartet</translation>
     </message>
     <message>
-        <source>"%1[%2]": expected a channel name</source>
+        <source>&quot;%1[%2]&quot;: expected a channel name</source>
         <translation>„%1[%2]“: Kanalname erwartet</translation>
     </message>
     <message>
@@ -92,7 +92,24 @@
     <message numerus="yes">
         <source>%n sample(s)</source>
         <translation>
-            <numerusform>%n Messwert</numerusform><numerusform>%n Messwerte</numerusform></translation>
+            <numerusform>%n Messwert</numerusform>
+            <numerusform>%n Messwerte</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Estimated force parts</source>
+        <translation>Geschätzte Kraftanteile</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::EstimatorView</name>
+    <message>
+        <source>Distance [m]</source>
+        <translation>Strecke [m]</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Zeit [s]</translation>
     </message>
 </context>
 <context>
@@ -286,6 +303,49 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride with its estimates</source>
         <translation>Fahrbahnsteigung, Masse und Radkräfte der aktiven Fahrt (Kapitel 2), geöffnet als Fahrt mit ihren Schätzwerten</translation>
     </message>
+    <message>
+        <source>Rainflow</source>
+        <translation>Rainflow</translation>
+    </message>
+    <message>
+        <source>Slope and elevation</source>
+        <translation>Steigung und Höhe</translation>
+    </message>
+    <message>
+        <source>Mass convergence</source>
+        <translation>Massenkonvergenz</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::MassView</name>
+    <message>
+        <source>estimator paused</source>
+        <translation>Schätzer pausiert</translation>
+    </message>
+    <message>
+        <source>±5 % of true mass</source>
+        <translation>±5 % der wahren Masse</translation>
+    </message>
+    <message>
+        <source>true mass</source>
+        <translation>wahre Masse</translation>
+    </message>
+    <message>
+        <source>estimated mass</source>
+        <translation>geschätzte Masse</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see how its mass estimate converges</source>
+        <translation>Kundenlasten einer Fahrt schätzen (Menü Fahrt), um zu sehen, wie ihre Massenschätzung konvergiert</translation>
+    </message>
+    <message>
+        <source>converged after %1 min</source>
+        <translation>konvergiert nach %1 min</translation>
+    </message>
+    <message>
+        <source>Mass [kg]</source>
+        <translation>Masse [kg]</translation>
+    </message>
 </context>
 <context>
     <name>ridescope::PlotArea</name>
@@ -336,6 +396,113 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>Distance</source>
         <translation>Strecke</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RainflowView</name>
+    <message>
+        <source>The wheel-force component whose rainflow matrices are shown</source>
+        <translation>Die Radkraftkomponente, deren Rainflow-Matrizen gezeigt werden</translation>
+    </message>
+    <message>
+        <source>What the estimate is compared with: the true forces of a simulated ride, or another ride with estimates</source>
+        <translation>Womit die Schätzung verglichen wird: die wahren Kräfte einer simulierten Fahrt oder eine andere Fahrt mit Schätzungen</translation>
+    </message>
+    <message>
+        <source>Component</source>
+        <translation>Komponente</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>Vergleichen mit</translation>
+    </message>
+    <message>
+        <source>Cycles</source>
+        <translation>Zyklen</translation>
+    </message>
+    <message>
+        <source>Upward crossings</source>
+        <translation>Aufwärtsüberschreitungen</translation>
+    </message>
+    <message>
+        <source>From-to</source>
+        <translation>Von-Nach</translation>
+    </message>
+    <message>
+        <source>Range-mean</source>
+        <translation>Schwingbreite-Mittelwert</translation>
+    </message>
+    <message>
+        <source>Level crossings</source>
+        <translation>Klassengrenzenüberschreitungen</translation>
+    </message>
+    <message>
+        <source>d estimate</source>
+        <translation>d Schätzung</translation>
+    </message>
+    <message>
+        <source>d truth</source>
+        <translation>d wahr</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>Verhältnis</translation>
+    </message>
+    <message>
+        <source>Pseudo-damage d = Σ S^β of the counted amplitudes (eq. 2.56) and the ratio of the comparison to the estimate (Table 2.2)</source>
+        <translation>Pseudoschädigung d = Σ S^β der gezählten Amplituden (Gl. 2.56) und das Verhältnis des Vergleichs zur Schätzung (Tabelle 2.2)</translation>
+    </message>
+    <message>
+        <source>True forces (simulation)</source>
+        <translation>Wahre Kräfte (Simulation)</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its rainflow matrices</source>
+        <translation>Kundenlasten einer Fahrt schätzen (Menü Fahrt), um ihre Rainflow-Matrizen zu sehen</translation>
+    </message>
+    <message>
+        <source>Counted over %1 … %2 s (the selected range)</source>
+        <translation>Gezählt über %1 … %2 s (der ausgewählte Bereich)</translation>
+    </message>
+    <message>
+        <source>Counted over the whole ride; Shift+drag in the plots to count a range</source>
+        <translation>Gezählt über die ganze Fahrt; Umschalt+Ziehen in den Diagrammen zählt einen Bereich</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzung</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>d %1</source>
+        <translation>d %1</translation>
+    </message>
+    <message>
+        <source>d truth / d est</source>
+        <translation>d wahr / d Schätzung</translation>
+    </message>
+    <message>
+        <source>To [N]</source>
+        <translation>Nach [N]</translation>
+    </message>
+    <message>
+        <source>From [N]</source>
+        <translation>Von [N]</translation>
+    </message>
+    <message>
+        <source>Mean [N]</source>
+        <translation>Mittelwert [N]</translation>
+    </message>
+    <message>
+        <source>Range [N]</source>
+        <translation>Schwingbreite [N]</translation>
+    </message>
+    <message>
+        <source>Level [N]</source>
+        <translation>Niveau [N]</translation>
     </message>
 </context>
 <context>
@@ -491,11 +658,11 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <translation>Kurven</translation>
     </message>
     <message>
-        <source>A constant speed, "60", or a constant acceleration over the segment, "40–80"</source>
+        <source>A constant speed, &quot;60&quot;, or a constant acceleration over the segment, &quot;40–80&quot;</source>
         <translation>Eine konstante Geschwindigkeit, „60“, oder eine konstante Beschleunigung über den Abschnitt, „40–80“</translation>
     </message>
     <message>
-        <source>Curves along the segment, for example "100 m: R 40 m, 120° left, clothoid 20 m; 400 m: R 80 m, 90° right"</source>
+        <source>Curves along the segment, for example &quot;100 m: R 40 m, 120° left, clothoid 20 m; 400 m: R 80 m, 90° right&quot;</source>
         <translation>Kurven im Abschnitt, zum Beispiel „100 m: R 40 m, 120° left, clothoid 20 m; 400 m: R 80 m, 90° right“ (Schlüsselwörter englisch)</translation>
     </message>
     <message>
@@ -519,7 +686,7 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <translation>Die Tiefe eines Schlaglochs</translation>
     </message>
     <message>
-        <source>Empty: the segment's speed</source>
+        <source>Empty: the segment&apos;s speed</source>
         <translation>Leer: die Geschwindigkeit des Abschnitts</translation>
     </message>
     <message>
@@ -579,23 +746,23 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <translation>Virtuelle Fahrt</translation>
     </message>
     <message>
-        <source>key '%1': %2</source>
+        <source>key &apos;%1&apos;: %2</source>
         <translation>Schlüssel „%1“: %2</translation>
     </message>
     <message>
-        <source>must be a whole number from 0 to 2^53, not '%1'</source>
+        <source>must be a whole number from 0 to 2^53, not &apos;%1&apos;</source>
         <translation>muss eine ganze Zahl von 0 bis 2^53 sein, nicht „%1“</translation>
     </message>
     <message>
-        <source>unknown ISO 8608 class '%1' (A–H)</source>
+        <source>unknown ISO 8608 class &apos;%1&apos; (A–H)</source>
         <translation>unbekannte Klasse nach ISO 8608 „%1“ (A–H)</translation>
     </message>
     <message>
-        <source>expected "AT m: R RADIUS m, ANGLE° left or right, clothoid LENGTH m", not "%1"</source>
+        <source>expected &quot;AT m: R RADIUS m, ANGLE° left or right, clothoid LENGTH m&quot;, not &quot;%1&quot;</source>
         <translation>erwartet „AT m: R RADIUS m, ANGLE° left oder right, clothoid LENGTH m“, nicht „%1“</translation>
     </message>
     <message>
-        <source>unknown obstacle type '%1' (pothole, kerb, speed_table, rail_crossing)</source>
+        <source>unknown obstacle type &apos;%1&apos; (pothole, kerb, speed_table, rail_crossing)</source>
         <translation>unbekannte Hindernisart „%1“ (pothole, kerb, speed_table, rail_crossing)</translation>
     </message>
     <message>
@@ -630,8 +797,47 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <translation>%1 wird simuliert</translation>
     </message>
     <message>
-        <source>key '%1': %2</source>
+        <source>key &apos;%1&apos;: %2</source>
         <translation>Schlüssel „%1“: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::SlopeView</name>
+    <message>
+        <source>±2σ</source>
+        <translation>±2σ</translation>
+    </message>
+    <message>
+        <source>true slope</source>
+        <translation>wahre Steigung</translation>
+    </message>
+    <message>
+        <source>estimated slope</source>
+        <translation>geschätzte Steigung</translation>
+    </message>
+    <message>
+        <source>GPS altitude</source>
+        <translation>GPS-Höhe</translation>
+    </message>
+    <message>
+        <source>from estimated slope</source>
+        <translation>aus geschätzter Steigung</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its road slope and elevation</source>
+        <translation>Kundenlasten einer Fahrt schätzen (Menü Fahrt), um ihre Fahrbahnsteigung und Höhe zu sehen</translation>
+    </message>
+    <message>
+        <source>Slope [%]</source>
+        <translation>Steigung [%]</translation>
+    </message>
+    <message>
+        <source>Elevation [m]</source>
+        <translation>Höhe [m]</translation>
+    </message>
+    <message>
+        <source>from true slope</source>
+        <translation>aus wahrer Steigung</translation>
     </message>
 </context>
 </TS>

@@ -96,6 +96,21 @@
             <numerusform>%n samples</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Estimated force parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::EstimatorView</name>
+    <message>
+        <source>Distance [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::LoadRideTask</name>
@@ -287,6 +302,49 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride with its estimates</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Rainflow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slope and elevation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mass convergence</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::MassView</name>
+    <message>
+        <source>estimator paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>±5 % of true mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimated mass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see how its mass estimate converges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>converged after %1 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mass [kg]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::PlotArea</name>
@@ -336,6 +394,113 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>Distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RainflowView</name>
+    <message>
+        <source>The wheel-force component whose rainflow matrices are shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the estimate is compared with: the true forces of a simulated ride, or another ride with estimates</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Component</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upward crossings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From-to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range-mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Level crossings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>d estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>d truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudo-damage d = Σ S^β of the counted amplitudes (eq. 2.56) and the ratio of the comparison to the estimate (Table 2.2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>True forces (simulation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its rainflow matrices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Counted over %1 … %2 s (the selected range)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Counted over the whole ride; Shift+drag in the plots to count a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>d %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>d truth / d est</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>To [N]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From [N]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean [N]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range [N]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Level [N]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -630,6 +795,45 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>key &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::SlopeView</name>
+    <message>
+        <source>±2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimated slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GPS altitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from estimated slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its road slope and elevation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slope [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from true slope</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -11,6 +11,9 @@ add_library(ridescope_widgets
   channel_browser.cpp
   range_stats_panel.cpp
   scenario_editor.cpp
+  load_view_support.cpp
+  rainflow_view.cpp
+  estimator_views.cpp
 )
 add_library(ridescope::widgets ALIAS ridescope_widgets)
 target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -51,6 +51,12 @@ class ChannelFilter : public QSortFilterProxyModel {
   }
 };
 
+// A part of an estimated wheel force (analysis.h: <component>_<part>, e.g. FZ_ft_normal).
+bool isForcePart(const std::string& name) {
+  return name.size() > 6 && name[0] == 'F' && (name[1] == 'X' || name[1] == 'Y' || name[1] == 'Z') && name[2] == '_' &&
+         (name.compare(3, 2, "ft") == 0 || name.compare(3, 2, "rr") == 0) && name[5] == '_';
+}
+
 }  // namespace
 
 ChannelBrowser::ChannelBrowser(const RideCollection* rides, QWidget* parent)
@@ -113,13 +119,15 @@ void ChannelBrowser::addRide(int id) {
   struct Group {
     ChannelGroup group;
     QString title;
+    bool parts = false;  // the estimated wheel forces' parts (FZ_ft_normal, …) on their own
   };
   const std::array groups{Group{ChannelGroup::Onboard, tr("Onboard")}, Group{ChannelGroup::Truth, tr("Ground truth")},
-                          Group{ChannelGroup::Extra, tr("Extra")}, Group{ChannelGroup::Derived, tr("Derived")}};
+                          Group{ChannelGroup::Extra, tr("Extra")}, Group{ChannelGroup::Derived, tr("Derived")},
+                          Group{ChannelGroup::Derived, tr("Estimated force parts"), true}};
   for (const Group& g : groups) {
     QList<QList<QStandardItem*>> rows;
     for (const Channel& channel : open->ride->channels()) {
-      if (channel.group() != g.group) continue;
+      if (channel.group() != g.group || isForcePart(channel.name()) != g.parts) continue;
       const QString name = QString::fromStdString(channel.name());
       auto* name_item = new QStandardItem(name);
       name_item->setData(id, RideIdRole);

@@ -1,6 +1,8 @@
 #include "ridescope/engine/analysis.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string_view>
 
@@ -19,7 +21,7 @@ std::string joined(const std::vector<std::string>& names) {
 // loads_chain.h fed sample by sample, its delayed wheel forces put back on the input time
 // base (profile.md: estimates aligned to the input samples).
 void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, const loads::LoadsConfig& config,
-                   const AnalysisProgress& progress) {
+                   bool details, const AnalysisProgress& progress) {
   const SampledRide& series = result.series;
   std::array<const std::vector<double>*, kLoadsChannels.size()> in{};
   std::vector<std::string> missing;
@@ -39,9 +41,44 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
   std::vector<double> slope(n, kNaN), mass(n, kNaN);
   std::array<std::vector<double>, 8> force;
   for (auto& f : force) f.assign(n, kNaN);
-  auto store = [&force](const loads::WheelForces& f) {
+  // AnalysisResult::details: estimator internals and the parts of the wheel forces.
+  std::vector<double> slope_sigma, mass_sigma, mass_active, mass_converged;
+  struct Part {
+    const char* name;
+    double (*of)(const loads::WheelForce&);
+  };
+  static constexpr Part kParts[] = {
+      {"FX_%_traction", [](const loads::WheelForce& w) { return w.x.traction_N; }},
+      {"FX_%_wheel_dynamics", [](const loads::WheelForce& w) { return w.x.wheel_dynamics_N; }},
+      {"FX_%_brake", [](const loads::WheelForce& w) { return w.x.brake_N; }},
+      {"FX_%_rolling", [](const loads::WheelForce& w) { return w.x.rolling_resistance_N; }},
+      {"FY_%_centrifugal", [](const loads::WheelForce& w) { return w.y.centrifugal_N; }},
+      {"FY_%_slope", [](const loads::WheelForce& w) { return w.y.slope_N; }},
+      {"FY_%_drag", [](const loads::WheelForce& w) { return w.y.drag_N; }},
+      {"FY_%_inertial", [](const loads::WheelForce& w) { return w.y.inertial_N; }},
+      {"FY_%_unsprung", [](const loads::WheelForce& w) { return w.y.unsprung_N; }},
+      {"FZ_%_normal", [](const loads::WheelForce& w) { return w.z.normal_N; }},
+      {"FZ_%_slope", [](const loads::WheelForce& w) { return w.z.slope_N; }},
+      {"FZ_%_drag", [](const loads::WheelForce& w) { return w.z.drag_N; }},
+      {"FZ_%_inertial", [](const loads::WheelForce& w) { return w.z.inertial_N; }},
+      {"FZ_%_unsprung", [](const loads::WheelForce& w) { return w.z.unsprung_N; }},
+  };
+  constexpr std::size_t kPartCount = std::size(kParts);
+  std::vector<std::vector<double>> parts;  // front parts, then rear parts
+  if (details) {
+    slope_sigma.assign(n, kNaN);
+    mass_sigma.assign(n, kNaN);
+    mass_active.assign(n, kNaN);
+    mass_converged.assign(n, kNaN);
+    parts.assign(2 * kPartCount, std::vector<double>(n, kNaN));
+  }
+  auto store = [&force, &parts](const loads::WheelForces& f) {
     const auto k = static_cast<std::size_t>(f.index);
     if (k >= force[0].size()) return;
+    for (std::size_t p = 0; p < parts.size() / 2; ++p) {
+      parts[p][k] = kParts[p].of(f.front);
+      parts[kPartCount + p][k] = kParts[p].of(f.rear);
+    }
     force[0][k] = f.front.Fx_N;
     force[1][k] = f.rear.Fx_N;
     force[2][k] = f.front.Fy_N;
@@ -85,6 +122,12 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
     if (!gap) {
       slope[k] = out.slope.slope_rad;
       mass[k] = out.mass_kg;
+      if (details) {
+        slope_sigma[k] = std::sqrt(std::max(0.0, out.slope.slope_variance_rad2));
+        mass_sigma[k] = std::sqrt(std::max(0.0, out.mass_variance_kg2));
+        mass_active[k] = out.mass_active ? 1.0 : 0.0;
+        mass_converged[k] = chain.mass().converged() ? 1.0 : 0.0;
+      }
     }
     if (out.forces) store(*out.forces);
     if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
@@ -108,6 +151,17 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
   result.estimates.push_back({"mass_est", "kg", std::move(mass)});
   const char* names[] = {"FX_ft", "FX_rr", "FY_ft", "FY_rr", "FZ_ft", "FZ_rr", "FYZ_ft", "FYZ_rr"};
   for (std::size_t i = 0; i < force.size(); ++i) result.estimates.push_back({names[i], "N", std::move(force[i])});
+  if (details) {
+    result.details.push_back({"slope_est_sigma", "rad", std::move(slope_sigma)});
+    result.details.push_back({"mass_est_sigma", "kg", std::move(mass_sigma)});
+    result.details.push_back({"mass_active", "", std::move(mass_active)});
+    result.details.push_back({"mass_converged", "", std::move(mass_converged)});
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      std::string name = kParts[p % kPartCount].name;
+      name.replace(name.find('%'), 1, p < kPartCount ? "ft" : "rr");
+      result.details.push_back({std::move(name), "N", std::move(parts[p])});
+    }
+  }
 }
 
 }  // namespace
@@ -138,7 +192,7 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
   s.duration_s = s.samples > 1 ? result.series.t_s.back() - result.series.t_s.front() : 0.0;
   s.distance_m = result.distance_m.empty() ? 0.0 : result.distance_m.back();
 
-  if (options.vehicle) estimateLoads(result, *options.vehicle, options.loads, progress);
+  if (options.vehicle) estimateLoads(result, *options.vehicle, options.loads, options.details, progress);
   if (progress && !progress(1.0)) throw AnalysisCanceled();
   return result;
 }

@@ -11,6 +11,12 @@ if(RIDESCOPE_BUILD_GUI)
   target_link_libraries(bench_plot PRIVATE ridescope::widgets benchmark::benchmark)
   ridescope_warnings(bench_plot)
   ridescope_qt_definitions(bench_plot)
+
+  # The load views on a 1 h ride: rainflow matrices drawn and recounted, slope and mass views.
+  add_executable(bench_load_views bench_load_views.cpp)
+  target_link_libraries(bench_load_views PRIVATE ridescope::widgets benchmark::benchmark)
+  ridescope_warnings(bench_load_views)
+  ridescope_qt_definitions(bench_load_views)
 endif()
 
 # The road-surface engine: 1 km class profile at 1 cm, octave PSD and class of a 1 s

@@ -6,4 +6,5 @@ ridescope_gtest(test_widgets GUI
     test_channel_browser.cpp
     test_range_stats_panel.cpp
     test_scenario_editor.cpp
+    test_load_views.cpp
   LIBS ridescope::widgets Qt6::Test)

@@ -23,6 +23,8 @@ struct AnalysisOptions {
   // The vehicle the estimators of chapter 2 need; without one only the ride is summarised.
   std::optional<VehicleParameters> vehicle;
   loads::LoadsConfig loads;
+  // Also fill AnalysisResult::details (the views' estimator internals and force parts).
+  bool details = false;
 };
 
 // The onboard channels the customer load estimation reads (Table 2.1, channels.md).
@@ -69,6 +71,12 @@ struct AnalysisResult {
   std::optional<LoadsSummary> loads;
   std::vector<EstimatedSeries> estimates;  // slope_est, mass_est, FX_ft … FYZ_rr
   const EstimatedSeries* estimate(std::string_view name) const;
+  // With AnalysisOptions::details, on the same time base: slope_est_sigma (rad, √ of the
+  // slope KF's variance), mass_est_sigma (kg), mass_active (1 while the mass EKF updates,
+  // 0 while paused), mass_converged (1 while the EKF reports convergence), and every part
+  // of the wheel forces (wheel_forces.h) as <component>_<part>, e.g. FZ_ft_normal; each
+  // component's parts add up to it. series.csv does not carry them.
+  std::vector<EstimatedSeries> details;
   // What the analysis could not do, for the user (e.g. the channels a method lacks).
   std::vector<std::string> notes;
 };
