@@ -3,7 +3,7 @@ ridescope_gtest(test_cli SOURCES test_cli.cpp test_cli_rainflow.cpp LIBS Qt6::Co
 add_dependencies(test_cli ridescope)
 target_compile_definitions(test_cli PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>")
 
-ridescope_gtest(test_main_window GUI SOURCES test_main_window.cpp test_translations.cpp
+ridescope_gtest(test_main_window GUI SOURCES test_main_window.cpp test_load_views_window.cpp test_translations.cpp
   LIBS ridescope::app Qt6::Test)
 target_compile_definitions(test_main_window PRIVATE RIDESCOPE_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
 qt_add_resources(test_main_window "test_translations" PREFIX "/i18n" BASE ${PROJECT_BINARY_DIR}/app
