@@ -91,7 +91,7 @@ void MainWindow::createDocks() {
   mass_dock->setWidget(mass_);
   addDockWidget(Qt::BottomDockWidgetArea, mass_dock);
   splitDockWidget(slope_dock, mass_dock, Qt::Horizontal);
-  resizeDocks({rainflow_dock}, {560}, Qt::Horizontal);
+  resizeDocks({rainflow_dock}, {620}, Qt::Horizontal);
   resizeDocks({stats_dock, slope_dock, mass_dock}, {440, 480, 480}, Qt::Horizontal);
   resizeDocks({stats_dock}, {280}, Qt::Vertical);
 }

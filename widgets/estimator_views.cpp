@@ -306,7 +306,7 @@ MassView::MassView(const PlotArea* plots, const RideCollection* rides, QWidget* 
   paused_->setName(tr("estimator paused"));
   paused_->setLineStyle(QCPGraph::lsStepLeft);
   paused_->setPen(Qt::NoPen);
-  paused_->setBrush(QColor(150, 150, 150, 70));
+  paused_->setBrush(QColor(150, 150, 150, 50));
   if (auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0))) paused_->addToLegend(legend);
   band_hi_ = addGraph(rect, tr("±5 % of true mass"), Qt::NoPen);
   band_lo_ = addGraph(rect, QString(), Qt::NoPen);
