@@ -35,6 +35,7 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
   }
   const std::vector<double>* n_engine = series.column("n_engine");
   const std::vector<double>* altitude = series.column("alt");  // GPS, optional
+  const std::vector<double>* pitch_rate = series.column("pitch_rate");  // IMU, optional
   const std::size_t n = series.size();
   enum { V, AX, AZ, ROLL, ROLL_RATE, YAW, SFT, SRR, PFT, PRR, TE, GEAR, OFT, ORR };
 
@@ -57,11 +58,13 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
       {"FY_%_drag", [](const loads::WheelForce& w) { return w.y.drag_N; }},
       {"FY_%_inertial", [](const loads::WheelForce& w) { return w.y.inertial_N; }},
       {"FY_%_unsprung", [](const loads::WheelForce& w) { return w.y.unsprung_N; }},
+      {"FY_%_pitch", [](const loads::WheelForce& w) { return w.y.pitch_N; }},
       {"FZ_%_normal", [](const loads::WheelForce& w) { return w.z.normal_N; }},
       {"FZ_%_slope", [](const loads::WheelForce& w) { return w.z.slope_N; }},
       {"FZ_%_drag", [](const loads::WheelForce& w) { return w.z.drag_N; }},
       {"FZ_%_inertial", [](const loads::WheelForce& w) { return w.z.inertial_N; }},
       {"FZ_%_unsprung", [](const loads::WheelForce& w) { return w.z.unsprung_N; }},
+      {"FZ_%_pitch", [](const loads::WheelForce& w) { return w.z.pitch_N; }},
   };
   constexpr std::size_t kPartCount = std::size(kParts);
   std::vector<std::vector<double>> parts;  // front parts, then rear parts
@@ -115,6 +118,8 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
       s.omega_rr_radps = at(ORR);
       input.yaw_rate_radps = at(YAW);
       input.engine_speed_rpm = n_engine && std::isfinite((*n_engine)[k]) ? (*n_engine)[k] : -1.0;
+      // The pitch part of the wheel loads needs ω_y (NaN: not logged, the part is left out).
+      s.pitch_rate_radps = pitch_rate ? (*pitch_rate)[k] : kNaN;
     }
     // The GPS altitude only at its fixes and never on a held sample (NaN: no fix).
     input.altitude_m = !gap && altitude ? (*altitude)[k] : kNaN;

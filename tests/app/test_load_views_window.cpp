@@ -122,8 +122,8 @@ TEST(LoadViewsWindow, EstimatedRideFillsTheDockedViews) {
   for (const char* wheel : {"ft", "rr"}) {
     const std::string w = wheel;
     expectPartsAddUp(ride, "FX_" + w, {"traction", "wheel_dynamics", "brake", "rolling"});
-    expectPartsAddUp(ride, "FY_" + w, {"centrifugal", "slope", "drag", "inertial", "unsprung"});
-    expectPartsAddUp(ride, "FZ_" + w, {"normal", "slope", "drag", "inertial", "unsprung"});
+    expectPartsAddUp(ride, "FY_" + w, {"centrifugal", "slope", "drag", "inertial", "unsprung", "pitch"});
+    expectPartsAddUp(ride, "FZ_" + w, {"normal", "slope", "drag", "inertial", "unsprung", "pitch"});
   }
   EXPECT_TRUE(ride.has("slope_est_sigma"));
   EXPECT_TRUE(ride.has("mass_active"));
