@@ -115,8 +115,8 @@ TEST(MassValidation, Figure2_11ConvergesSoloAndAgainWithAPassenger) {
 // and mass, is measured in test_wheel_forces_validation). Here the chain runs as the
 // product does: the estimated slope and mass (the mass from its start value of 100 kg on
 // this 5-minute ride), the fixed bins of the tuning (F_X over ±12 kN, F_YZ over 0–24 kN),
-// the truth counted the same way. Measured: FYZ_ft 0.766, FYZ_rr 1.336, FX_ft 1.000,
-// FX_rr 0.825.
+// the truth counted the same way. Measured with the IMU's pitch rate in the wheel loads:
+// FYZ_ft 1.052, FYZ_rr 0.896, FX_ft 1.077, FX_rr 0.828.
 TEST(LoadsValidation, DISABLED_Table2_2PseudoDamageRatiosOfTheProductWithinTenPercent) {
   const ShippedRide ride = rideOf("table_2_2_mixed_ride.json");
   const std::vector<validation::DamageRow> rows =
