@@ -61,8 +61,21 @@ std::vector<Command> makeCommands() {
        "from-to matrix, which also holds the residue closed by repeating it once (DIN 45667).",
        {names({"--column", "--bins"}), {}},
        rainflowCommand},
-      {"roadgen", "ridescope roadgen --class A..H --length M [--dx M] [--seed N] --out FILE", "", {}, {}},
-      {"roadclass", "ridescope roadclass PROFILE [--lateral M]", "", {}, {}},
+      {"roadgen", "ridescope roadgen --class A..H --length M [--dx M] [--seed N] --out FILE",
+       "Writes a pseudo-random ISO 8608 road profile of the class (eq. 3.13, 2000 sinusoids over\n"
+       "0.011-2.83 cycles/m, amplitudes sqrt(2 G_d(n) dn) so that G_d(n0) is the class mean) as a\n"
+       "CSV with the header x,z in metres, sampled from x = 0 every --dx (default 0.05 m).\n"
+       "The same --seed (default 1) gives the same file.",
+       {names({"--class", "--length", "--dx", "--seed", "--out"}), {}},
+       roadgenCommand},
+      {"roadclass", "ridescope roadclass PROFILE [--lateral M]",
+       "ISO 8608 summary of a longitudinal road profile, a CSV with columns x and z in metres:\n"
+       "G_d(n0) fitted with w = 2, the smoothed PSD in the octave bands of Table 3.3 with the\n"
+       "class by eq. 3.33 and by G_d(n0), and the IRI (ASTM E1926, golden car at 80 km/h).\n"
+       "An unevenly spaced profile is resampled linearly on its median spacing. --lateral is\n"
+       "for OpenCRG files, which this version does not read; a CSV is the reference line (0).",
+       {names({"--lateral"}), {}},
+       roadclassCommand},
       {"train", "ridescope train LABELS --out MODEL.json [--classifier NAME]", "", {}, {}},
       {"cv", "ridescope cv LABELS [--folds K] [--classifier NAME]", "", {}, {}},
       {"predict", "ridescope predict MODEL.json FEATURES.csv", "", {}, {}},

@@ -44,5 +44,7 @@ int plotCommand(const Context& ctx);
 int simulateCommand(const Context& ctx);
 int rainflowCommand(const Context& ctx);
 int validateCommand(const Context& ctx);
+int roadgenCommand(const Context& ctx);
+int roadclassCommand(const Context& ctx);
 
 }  // namespace ridescope::cli
