@@ -35,6 +35,7 @@ add_library(ridescope_engine
   src/loads/wheel_forces.cpp
   src/loads/loads_chain.cpp
   src/validation/loads_validation.cpp
+  src/validation/road_validation.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

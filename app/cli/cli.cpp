@@ -47,8 +47,10 @@ std::vector<Command> makeCommands() {
        "motorcycle and its tuning, prints their tables and writes DIR/validation.json.\n"
        "loads: the road slope on the proving ground's plateaus (Figure 2.9), the elevation of\n"
        "the mountain ride (Figure 2.10), the mass with a passenger getting on (Figure 2.11) and\n"
-       "the pseudo-damage ratios of Table 2.2. road and impacts are not in this version; all\n"
-       "(the default) runs what this version has and names what it skipped.\n"
+       "the pseudo-damage ratios of Table 2.2. road: the ISO 8608 classes of the A-H test track\n"
+       "ridden by the linear model of eq. 3.15 (Table 3.5), the fourteen curves of Table 3.4 and\n"
+       "h_p / h_n of the mountain ride. impacts is not in this version; all (the default) runs\n"
+       "loads and road and names what it skipped.\n"
        "Exit status 0 when every acceptance is met, 1 when one is not (the tables and the\n"
        "file are written all the same).",
        {names({"--out"}), {}},

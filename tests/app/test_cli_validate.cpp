@@ -38,9 +38,9 @@ QJsonObject readJson(const QString& path) {
   return QJsonDocument::fromJson(f.readAll()).object();
 }
 
-TEST(Validate, RoadAndImpactsAreNotInThisVersion) {
+TEST(Validate, ImpactsAreNotInThisVersion) {
   QTemporaryDir out;
-  for (const char* what : {"road", "impacts"}) {
+  for (const char* what : {"impacts"}) {
     const ValidateRun r = run({QStringLiteral("validate"), QLatin1String(what), QStringLiteral("--out"), out.path()});
     EXPECT_EQ(r.status, 2) << what;
     EXPECT_TRUE(r.err.contains(QStringLiteral("'%1' is not available in this version").arg(QLatin1String(what))))
@@ -55,12 +55,12 @@ TEST(Validate, HelpNamesTheFiguresAndTheExitStatus) {
   const ValidateRun r = run({QStringLiteral("validate"), QStringLiteral("--help")});
   EXPECT_EQ(r.status, 0);
   EXPECT_TRUE(r.out.startsWith(QStringLiteral("Usage: ridescope validate [loads|road|impacts|all] --out DIR")));
-  for (const char* s : {"Figure 2.9", "Figure 2.10", "Figure 2.11", "Table 2.2", "Exit status"}) {
+  for (const char* s : {"Figure 2.9", "Figure 2.10", "Figure 2.11", "Table 2.2", "Table 3.5", "Table 3.4", "Exit status"}) {
     EXPECT_TRUE(r.out.contains(QLatin1String(s))) << s;
   }
 }
 
-// The whole validation, as `validate all` runs it (what this version has: loads), checked
+// The whole validation, as `validate all` runs it (what this version has: loads and road), checked
 // against the thesis' rides: the plateaus of Figure 2.9 at two speeds, the masses of Figure
 // 2.11, the four components of Table 2.2. Whether each acceptance is met is the
 // estimators' business (tests/validation); here the exit status must agree with it.
@@ -71,8 +71,8 @@ TEST(Validate, AllRunsTheLoadsAndNamesWhatItSkipped) {
   ASSERT_FALSE(doc.isEmpty()) << r.err.toStdString();
   EXPECT_EQ(r.status, doc[QStringLiteral("passed")].toBool() ? 0 : 1) << r.err.toStdString();
   EXPECT_EQ(doc[QStringLiteral("schema")].toString(), QStringLiteral("ridescope.validation/1"));
-  EXPECT_EQ(doc[QStringLiteral("skipped")].toArray(), (QJsonArray{QStringLiteral("road"), QStringLiteral("impacts")}));
-  EXPECT_TRUE(r.out.contains(QStringLiteral("skipped, not in this version: road, impacts")));
+  EXPECT_EQ(doc[QStringLiteral("skipped")].toArray(), (QJsonArray{QStringLiteral("impacts")}));
+  EXPECT_TRUE(r.out.contains(QStringLiteral("skipped, not in this version: impacts")));
   // The reference preset, the thesis' BMW R1200GS (resources/vehicles/README.md).
   EXPECT_TRUE(doc[QStringLiteral("software")][QStringLiteral("vehicle")].toString().contains(QStringLiteral("R1200GS")));
   // R_s = 0.01 of section 2.3.1, the tuning the reference file gives.
@@ -122,11 +122,72 @@ TEST(Validate, AllRunsTheLoadsAndNamesWhatItSkipped) {
   }
   EXPECT_EQ(components, (QStringList{QStringLiteral("FYZ_ft"), QStringLiteral("FYZ_rr"), QStringLiteral("FX_ft"),
                                      QStringLiteral("FX_rr")}));
-  const bool all_pass = plateaus_pass && damage_pass && elevation[0][QStringLiteral("pass")].toBool() &&
-                        mass[0][QStringLiteral("pass")].toBool();
-  EXPECT_EQ(doc[QStringLiteral("passed")].toBool(), all_pass);
+  const bool loads_pass = plateaus_pass && damage_pass && elevation[0][QStringLiteral("pass")].toBool() &&
+                          mass[0][QStringLiteral("pass")].toBool();
+  EXPECT_EQ(loads[QStringLiteral("passed")].toBool(), loads_pass);
+
+  // Road: Table 3.5 on the A-H track of Figure 3.13 (100 one-second windows per class).
+  const QJsonObject road = doc[QStringLiteral("validations")][QStringLiteral("road")].toObject();
+  const QJsonObject classes = road[QStringLiteral("road_classes")].toObject();
+  const QJsonArray matrix = classes[QStringLiteral("matrix")].toArray();
+  ASSERT_EQ(matrix.size(), 8);
+  int windows = 0, correct = 0, far_off = 0;
+  for (int a = 0; a < 8; ++a) {
+    const QJsonArray row = matrix[a].toArray();
+    ASSERT_EQ(row.size(), 9);  // A-H, unknown
+    int in_row = 0;
+    for (int p = 0; p < 9; ++p) {
+      const int n = row[p].toInt();
+      in_row += n;
+      if (p == a) correct += n;
+      if (p == 8 || std::abs(p - a) > 1) far_off += n;
+    }
+    EXPECT_EQ(in_row, 100) << "class " << a;
+    windows += in_row;
+  }
+  EXPECT_EQ(classes[QStringLiteral("windows")].toInt(), windows);
+  EXPECT_EQ(classes[QStringLiteral("correct")].toInt(), correct);
+  EXPECT_EQ(classes[QStringLiteral("far_off")].toInt(), far_off);
+  const bool classes_pass = correct >= 0.99 * windows && far_off == 0;  // Table 3.5: 99.5 %
+  EXPECT_EQ(classes[QStringLiteral("pass")].toBool(), classes_pass);
+  // Table 3.4: the fourteen curves with their radii and angles.
+  const double radius[] = {43, 49, 35, 98, 38, 77, 35, 42, 70, 35, 61, 33, 28, 30};
+  const double angle[] = {113, 85, 254, 119, 218, 103, 208, 78, 74, 112, 182, 184, 237, 130};
+  const QJsonObject curves = road[QStringLiteral("curves")].toObject();
+  const QJsonArray rows = curves[QStringLiteral("rows")].toArray();
+  ASSERT_EQ(rows.size(), 14);
+  bool curves_pass = curves[QStringLiteral("spurious")].toInt() == 0;
+  for (int i = 0; i < 14; ++i) {
+    const QJsonObject c = rows[i].toObject();
+    EXPECT_EQ(c[QStringLiteral("radius_m")].toDouble(), radius[i]);
+    EXPECT_NEAR(c[QStringLiteral("angle_deg")].toDouble(), angle[i], 1e-9);
+    // The truth of the mean radius: the curve's length over its angle, between the arc's radius
+    // and that plus the two clothoids' share (15 m each side of a shorter arc).
+    const double mean_radius = c[QStringLiteral("radius_mean_m")].toDouble();
+    EXPECT_GT(mean_radius, radius[i]);
+    EXPECT_NEAR(mean_radius, (radius[i] * angle[i] * 3.14159265358979 / 180.0 + 15.0) / (angle[i] * 3.14159265358979 / 180.0), 1e-6);
+    const double r_err = c[QStringLiteral("radius_estimated_m")].toDouble() / mean_radius - 1.0;
+    const double a_err = c[QStringLiteral("angle_estimated_deg")].toDouble() / angle[i] - 1.0;
+    const bool pass = c[QStringLiteral("found")].toInt() == 1 && std::abs(r_err) <= 0.25 && std::abs(a_err) <= 0.25;
+    EXPECT_EQ(c[QStringLiteral("pass")].toBool(), pass) << "curve " << i + 1;
+    curves_pass = curves_pass && pass;
+  }
+  EXPECT_EQ(curves[QStringLiteral("pass")].toBool(), curves_pass);
+  // Hilliness of the mountain ride: h_p is its climb (Figure 2.10), h_n negative.
+  const QJsonArray hills = road[QStringLiteral("hilliness")].toArray();
+  ASSERT_EQ(hills.size(), 1);
+  const QJsonObject h = hills[0].toObject();
+  EXPECT_GT(h[QStringLiteral("hp_true_m")].toDouble(), 300.0);
+  EXPECT_LT(h[QStringLiteral("hn_true_m")].toDouble(), -300.0);
+  const bool hills_pass = std::abs(h[QStringLiteral("hp_estimated_m")].toDouble() / h[QStringLiteral("hp_true_m")].toDouble() - 1.0) <= 0.05 &&
+                          std::abs(h[QStringLiteral("hn_estimated_m")].toDouble() / h[QStringLiteral("hn_true_m")].toDouble() - 1.0) <= 0.05;
+  EXPECT_EQ(h[QStringLiteral("pass")].toBool(), hills_pass);
+  EXPECT_EQ(road[QStringLiteral("passed")].toBool(), classes_pass && curves_pass && hills_pass);
+
+  EXPECT_EQ(doc[QStringLiteral("passed")].toBool(), loads_pass && classes_pass && curves_pass && hills_pass);
   // The tables, printed.
-  for (const char* s : {"Figure 2.9", "Figure 2.10", "Figure 2.11", "Table 2.2", "FYZ_rr"}) {
+  for (const char* s : {"Figure 2.9", "Figure 2.10", "Figure 2.11", "Table 2.2", "FYZ_rr", "Table 3.5", "Table 3.4",
+                        "Hilliness"}) {
     EXPECT_TRUE(r.out.contains(QLatin1String(s))) << s;
   }
 }
@@ -142,6 +203,20 @@ TEST(Validate, LoadsWritesOneFileAndPrintsItWithJson) {
   EXPECT_EQ(printed[QStringLiteral("output")].toString(), out.filePath(QStringLiteral("validation.json")));
   EXPECT_TRUE(printed[QStringLiteral("skipped")].toArray().isEmpty());
   EXPECT_EQ(r.status, printed[QStringLiteral("passed")].toBool() ? 0 : 1);
+}
+
+TEST(Validate, RoadAloneWritesTheRoadPartAndExitsByItsAcceptance) {
+  QTemporaryDir out;
+  const ValidateRun r =
+      run({QStringLiteral("validate"), QStringLiteral("road"), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err.toStdString();
+  const QJsonObject printed = QJsonDocument::fromJson(r.out.toUtf8()).object();
+  const QJsonObject validations = printed[QStringLiteral("validations")].toObject();
+  EXPECT_EQ(validations.keys(), QStringList{QStringLiteral("road")});
+  EXPECT_TRUE(printed[QStringLiteral("skipped")].toArray().isEmpty());
+  EXPECT_EQ(printed[QStringLiteral("passed")].toBool(), validations[QStringLiteral("road")][QStringLiteral("passed")].toBool());
+  EXPECT_EQ(r.status, printed[QStringLiteral("passed")].toBool() ? 0 : 1);
+  EXPECT_EQ(QDir(out.path()).entryList(QDir::Files), QStringList{QStringLiteral("validation.json")});
 }
 
 TEST(AnalyzeTuning, TheVehicleFilesTuningIsUsedAndRecorded) {
