@@ -3,7 +3,72 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <cmath>
+#include <numbers>
+
 namespace ridescope {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+QJsonArray numbers(const std::vector<double>& values) {
+  QJsonArray out;
+  for (const double x : values) out.append(x);
+  return out;
+}
+
+QString classLabel(const std::optional<road::RoadClass>& c) {
+  return c ? QString(QChar::fromLatin1(road::letter(*c))) : QStringLiteral("unknown");
+}
+
+// profile.md `hilliness`: h_p, h_n (eq. 3.9) and H_p, H_n per scoring segment (eq. 3.10).
+QJsonObject hillinessJson(const HillinessSummary& h) {
+  QJsonArray per_km;
+  for (const road::HillinessSegment& s : h.per_km) {
+    per_km.append(QJsonObject{{QStringLiteral("start_m"), s.start_m},
+                              {QStringLiteral("Hp_m"), s.Hp_m},
+                              {QStringLiteral("Hn_m"), s.Hn_m}});
+  }
+  return {{QStringLiteral("hp_m"), h.hp_m}, {QStringLiteral("hn_m"), h.hn_m}, {QStringLiteral("per_km"), per_km}};
+}
+
+// profile.md `curves`: the kept curves (Table 3.4), C per segment (eq. 3.7) and the r̄_c–γ̄ count.
+QJsonObject curvesJson(const CurvesSummary& c) {
+  QJsonArray events, per_km, counts;
+  for (const road::CurveEvent& e : c.events) {
+    events.append(QJsonObject{{QStringLiteral("t_start_s"), e.t_start_s},
+                              {QStringLiteral("t_end_s"), e.t_end_s},
+                              {QStringLiteral("mean_radius_m"), e.mean_radius_m},
+                              {QStringLiteral("mean_angle_deg"), e.mean_angle_rad * kDegPerRad},
+                              {QStringLiteral("curviness_rad"), e.curviness_rad}});
+  }
+  for (const road::CurvinessSegment& s : c.per_km) {
+    per_km.append(QJsonObject{{QStringLiteral("start_m"), s.start_m}, {QStringLiteral("C_rad"), s.curviness_rad}});
+  }
+  for (const std::vector<double>& row : c.counts.counts) counts.append(numbers(row));
+  const QJsonObject radius_angle{{QStringLiteral("radius_edges_m"), numbers(c.counts.edges.radius_m)},
+                                 {QStringLiteral("angle_edges_deg"), numbers(c.counts.edges.angle_deg)},
+                                 {QStringLiteral("counts"), counts}};
+  return {{QStringLiteral("events"), events},
+          {QStringLiteral("per_km"), per_km},
+          {QStringLiteral("radius_angle_counts"), radius_angle}};
+}
+
+// profile.md `roughness`: distance per ISO 8608 class and the windows merged into segments.
+QJsonObject roughnessJson(const RoughnessSummary& r) {
+  QJsonObject distance;
+  for (const road::RoadClass c : road::kAllRoadClasses) distance.insert(classLabel(c), r.distance_m[road::index(c)]);
+  distance.insert(QStringLiteral("unknown"), r.distance_m[road::kRoadClassCount]);
+  QJsonArray segments;
+  for (const road::RoughnessSegment& s : r.segments) {
+    segments.append(QJsonObject{{QStringLiteral("t_start_s"), s.t_start_s},
+                                {QStringLiteral("t_end_s"), s.t_end_s},
+                                {QStringLiteral("class"), classLabel(s.road_class)}});
+  }
+  return {{QStringLiteral("distance_m"), distance}, {QStringLiteral("segments"), segments}};
+}
+
+}  // namespace
 
 QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& context) {
   QJsonObject software{
@@ -31,6 +96,9 @@ QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& co
                                                {QStringLiteral("valid_event_time_s"), result.mass->valid_event_time_s},
                                            });
   }
+  if (result.hilliness) profile.insert(QStringLiteral("hilliness"), hillinessJson(*result.hilliness));
+  if (result.curves) profile.insert(QStringLiteral("curves"), curvesJson(*result.curves));
+  if (result.roughness) profile.insert(QStringLiteral("roughness"), roughnessJson(*result.roughness));
   if (result.loads) {
     const LoadsSummary& l = *result.loads;
     QJsonObject damage, rainflow;

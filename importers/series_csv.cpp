@@ -17,7 +17,12 @@ std::vector<std::string> seriesColumns(const AnalysisResult& result) {
 void writeSeriesCsv(QIODevice& out, const AnalysisResult& result) {
   std::vector<CsvColumn> columns;
   for (const std::string& n : seriesColumns(result)) columns.push_back({n, *result.series.column(n)});
-  for (const EstimatedSeries& e : result.estimates) columns.push_back({e.name, e.values});
+  // road_class is categorical: its values 0 … 7 are written as the class letters A … H, a
+  // sample of an unknown window or of no window as an empty cell (profile.md).
+  static const std::vector<std::string> kClassLabels(kRoadClassLabels.begin(), kRoadClassLabels.end());
+  for (const EstimatedSeries& e : result.estimates) {
+    columns.push_back({e.name, e.values, e.name == "road_class" ? &kClassLabels : nullptr});
+  }
   writeCsvTable(out, result.series.t_s, columns);
 }
 

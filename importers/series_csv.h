@@ -1,7 +1,8 @@
 #pragma once
 // `series.csv` (profile.md): one row per sample of the analysis time base, `t` first, then
 // the canonical input channels the analysis used, in SI units, then the estimates
-// (slope_est, mass_est, the wheel forces). A gap is an empty cell.
+// (slope_est, mass_est, the wheel forces, curve_id) and road_class as its letter A … H.
+// A gap (or a window of unknown class) is an empty cell.
 
 #include "ridescope/engine/analysis.h"
 

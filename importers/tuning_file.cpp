@@ -35,6 +35,11 @@ decltype(auto) top(LoadsConfig& c) {
   RS_TUNING("preprocessing", preprocessing, loads::PreprocessorSettings, field, unit, rule, doc)
 #define FORCES(field, unit, rule, doc) RS_TUNING("forces", forces, loads::WheelForceSettings, field, unit, rule, doc)
 #define RAINFLOW(field, unit, rule, doc) RS_TUNING_TOP("rainflow", field, unit, rule, doc)
+#define CURVES(field, unit, rule, doc) RS_TUNING("curves", curves, road::CurveEstimatorTuning, field, unit, rule, doc)
+#define HILLINESS(field, unit, rule, doc) \
+  RS_TUNING("hilliness", hilliness, road::HillinessTuning, field, unit, rule, doc)
+#define ROUGHNESS(field, unit, rule, doc) \
+  RS_TUNING("roughness", roughness, road::RoughnessTuning, field, unit, rule, doc)
 
 // Not in the table, on purpose: SlopeEstimatorTuning's pitch_compliance_rad_per_N,
 // compliance_mass_kg and compliance_drag_kg_per_m. The loads chain derives them from the
@@ -141,6 +146,41 @@ const std::array kKeys{
     RAINFLOW(damage_exponent, "-", kPositive, "β of the pseudo-damage, eq. 2.56 (slope of the S-N curve)."),
     RAINFLOW(residue, "-", kResidue,
              "How the residue enters the matrices: ignore, half_cycles (ASTM E1049) or repeated (DIN 45667)."),
+    // Curves and curviness, section 3.3 (eq. 3.1–3.7).
+    CURVES(min_speed_mps, "m/s", kNonNegative,
+           "Banking counts only above this speed (section 3.3: no curves detected while parking)."),
+    CURVES(start_roll_deg, "°", kPositive, "A curve starts when the roll angle's magnitude rises above this."),
+    CURVES(end_roll_deg, "°", kPositive,
+           "A curve ends when the roll angle's magnitude falls below this (hysteresis against the rider's roll noise); at most "
+           "start_roll_deg."),
+    CURVES(min_mean_angle_deg, "°", kNonNegative,
+           "Curves with a smaller mean curve angle γ̄ (eq. 3.4) are dropped (section 3.3: 60°)."),
+    CURVES(scoring_length_m, "m", kPositive, "Scoring length l of the road curviness C (eq. 3.7: 1 km)."),
+    // Hilliness, section 3.4 (eq. 3.8–3.10).
+    HILLINESS(scoring_length_m, "m", kPositive, "Scoring length l of H_p and H_n (eq. 3.10: 1 km)."),
+    // Road roughness, sections 3.5.4 and 4.4 (Figure 3.7, eq. 3.30–3.33, 4.1–4.2).
+    ROUGHNESS(window_s, "s", kPositive, "Length Δt_buf of one classified window (sections 3.6.3, 4.4.1: 1 s)."),
+    ROUGHNESS(tukey_r, "-", kFraction, "Taper ratio r of the Tukey window (section 4.4.2: 0.05)."),
+    ROUGHNESS(min_speed_mps, "m/s", kNonNegative,
+              "On/off logic of section 4.4.2: a window with a slower sample is unknown (3 m/s)."),
+    ROUGHNESS(max_acceleration_mps2, "m/s²", kPositive,
+              "On/off logic: a window whose v̇ (least-squares slope of v) exceeds this is unknown."),
+    ROUGHNESS(max_yaw_rate_radps, "rad/s", kPositive, "On/off logic: a window with a larger yaw rate (either way) is unknown."),
+    ROUGHNESS(min_frequency_hz, "Hz", kPositive,
+              "Lowest frequency of the response used (the 1 Hz bin of a detrended 1 s window reads low); below "
+              "max_frequency_hz."),
+    ROUGHNESS(max_frequency_hz, "Hz", kPositive, "Highest frequency of the response used (at most f_s/2)."),
+    ROUGHNESS(sigma_octaves, "octaves", kPositive,
+              "Width σ of the Gaussian weights that smooth the PSD into the octave bands of Table 3.3."),
+    ROUGHNESS(min_points_per_band, "-", kPositive, "PSD values an octave band needs to be used in eq. 3.33."),
+    ROUGHNESS(use_front, "-", kBoolean, "The front wheel's estimate enters the octave bands."),
+    ROUGHNESS(use_rear, "-", kBoolean, "The rear wheel's estimate enters the octave bands."),
+    ROUGHNESS(model_sprung_mass_kg, "kg", kNonNegative,
+              "Sprung mass of the linear model of eq. 3.15 (0: the vehicle file's m_s, rider included, Table 3.2)."),
+    ROUGHNESS(stack_min_speed_mps, "m/s", kPositive,
+              "Lowest speed of the transfer functions' velocity stack (section 3.5.4); below stack_max_speed_mps."),
+    ROUGHNESS(stack_max_speed_mps, "m/s", kPositive, "Highest speed of the velocity stack."),
+    ROUGHNESS(stack_speed_step_mps, "m/s", kPositive, "Speed step of the velocity stack (linear in between)."),
 };
 
 #undef SLOPE
@@ -149,10 +189,14 @@ const std::array kKeys{
 #undef PREPROCESSING
 #undef FORCES
 #undef RAINFLOW
+#undef CURVES
+#undef HILLINESS
+#undef ROUGHNESS
 #undef RS_TUNING
 #undef RS_TUNING_TOP
 
-constexpr std::array<std::string_view, 6> kGroups{"slope", "mass", "driveline", "preprocessing", "forces", "rainflow"};
+constexpr std::array<std::string_view, 9> kGroups{"slope",    "mass",   "driveline", "preprocessing", "forces",
+                                                  "rainflow", "curves", "hilliness", "roughness"};
 
 constexpr std::array<std::pair<loads::ResidueMethod, std::string_view>, 3> kResidueNames{{
     {loads::ResidueMethod::kIgnore, "ignore"},
@@ -307,6 +351,15 @@ LoadsConfig parseTuningObject(const QJsonObject& tuning, const std::string& sour
   // Rules across keys.
   if (!(config.fx_upper_N > config.fx_lower_N)) refuse(source, "rainflow.fx_upper_N", "must be above fx_lower_N");
   if (!(config.fyz_upper_N > config.fyz_lower_N)) refuse(source, "rainflow.fyz_upper_N", "must be above fyz_lower_N");
+  if (!(config.curves.end_roll_deg <= config.curves.start_roll_deg)) {
+    refuse(source, "curves.end_roll_deg", "must be at most start_roll_deg");
+  }
+  if (!(config.roughness.max_frequency_hz > config.roughness.min_frequency_hz)) {
+    refuse(source, "roughness.max_frequency_hz", "must be above min_frequency_hz");
+  }
+  if (!(config.roughness.stack_max_speed_mps > config.roughness.stack_min_speed_mps)) {
+    refuse(source, "roughness.stack_max_speed_mps", "must be above stack_min_speed_mps");
+  }
   return config;
 }
 

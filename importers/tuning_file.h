@@ -1,6 +1,7 @@
 #pragma once
 // The estimators' tuning (vehicle.md, "Estimator tuning"): the `tuning` object of a vehicle
-// file, mapped onto loads::LoadsConfig. One table, tuningKeys(), names every value, its
+// file, mapped onto loads::LoadsConfig (the loads chain's estimators and, in its curves,
+// hilliness and roughness, the road estimators of chapter 3). One table, tuningKeys(), names every value, its
 // group, unit, admissible range and meaning; the reader, its error messages and the
 // reference docs/tuning.md (tuningReferenceMarkdown()) all come from that table, so they
 // cannot disagree. A value the file leaves out keeps the struct's default, which is the
@@ -55,7 +56,7 @@ using TuningField = std::variant<double& (*)(loads::LoadsConfig&), int& (*)(load
                                  loads::ResidueMethod& (*)(loads::LoadsConfig&)>;
 
 struct TuningKey {
-  std::string_view group;  // "slope", "mass", "driveline", "preprocessing", "forces", "rainflow"
+  std::string_view group;  // "slope", "mass", "driveline", "preprocessing", "forces", "rainflow", "curves", …
   std::string_view name;   // the JSON key inside the group (unit in the name, as vehicle.md)
   std::string_view unit;   // "-" when dimensionless
   TuningRule rule;

@@ -17,11 +17,120 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// The road estimators of chapter 3, run in the same per-sample pass as the loads chain:
+// curves (section 3.3) from v and roll, hilliness (section 3.4) from the distance step and
+// the chain's estimated slope, the ISO 8608 class (section 3.5.4, 4.4) from v, s_ft, s_rr,
+// yaw_rate and the vehicle. Each is online: step() feeds sample k to all of them.
+class RoadPass {
+ public:
+  RoadPass(AnalysisResult& result, const AnalysisOptions& options, bool slope_available) : result_(result) {
+    const SampledRide& series = result.series;
+    dt_ = 1.0 / series.rate_hz;
+    v_ = series.column("v");
+    roll_ = series.column("roll");
+    if (v_ && roll_) {
+      curves_.emplace(options.loads.curves);
+    } else {
+      result.notes.push_back("curves not estimated: missing channel 'roll'");
+    }
+    if (slope_available) {
+      hilliness_.emplace(options.loads.hilliness);
+    } else {
+      result.notes.push_back("hilliness not estimated: it needs the estimated slope (a vehicle and the channels of "
+                             "the loads estimation)");
+    }
+    s_ft_ = series.column("s_ft");
+    s_rr_ = series.column("s_rr");
+    yaw_ = series.column("yaw_rate");
+    std::vector<std::string> missing;
+    if (!s_ft_) missing.emplace_back("s_ft");
+    if (!s_rr_) missing.emplace_back("s_rr");
+    if (!yaw_) missing.emplace_back("yaw_rate");
+    if (!options.vehicle) {
+      result.notes.push_back("road roughness not estimated: it needs a vehicle");
+    } else if (!missing.empty()) {
+      result.notes.push_back("road roughness not estimated: missing channel(s) " + joined(missing));
+    } else {
+      roughness_.emplace(*options.vehicle, series.rate_hz, options.loads.roughness);
+    }
+  }
+
+  // Sample k; `slope_rad` is the chain's slope estimate at k (NaN: none).
+  void step(std::size_t k, double slope_rad) {
+    const double v = (*v_)[k];
+    if (curves_) curves_->step({k == 0 ? 0.0 : dt_, v, (*roll_)[k]});
+    if (hilliness_) {
+      const double dx = k == 0 ? 0.0 : result_.distance_m[k] - result_.distance_m[k - 1];
+      hilliness_->step(std::isfinite(dx) ? dx : 0.0, slope_rad);
+    }
+    if (roughness_) {
+      if (auto w = roughness_->step({dt_, v, (*s_ft_)[k], (*s_rr_)[k], (*yaw_)[k]})) windows_.push_back(std::move(*w));
+    }
+  }
+
+  void finish() {
+    const std::size_t n = result_.series.size();
+    std::vector<double> curve_id;
+    if (curves_) {
+      curves_->finish();
+      CurvesSummary c{curves_->curves(), curves_->segments(), curves_->counts()};
+      std::vector<double> id(n, 0.0);
+      for (const road::CurveEvent& e : c.events)
+        for (std::size_t k = e.first_sample; k <= e.last_sample && k < n; ++k) id[k] = e.id;
+      result_.curves = std::move(c);
+      curve_id = std::move(id);
+    }
+    if (hilliness_) {
+      hilliness_->finish();
+      result_.hilliness = HillinessSummary{hilliness_->hp_m(), hilliness_->hn_m(), hilliness_->segments()};
+    }
+    if (roughness_) {
+      RoughnessSummary r;
+      r.distance_m = roughness_->distance_per_class_m();
+      std::vector<double> cls(n, kNaN);
+      for (const road::RoughnessWindow& w : windows_) {
+        if (!w.road_class) continue;
+        for (std::size_t k = w.first_sample; k <= w.last_sample && k < n; ++k) {
+          cls[k] = static_cast<double>(road::index(*w.road_class));
+        }
+      }
+      r.segments = road::mergeWindows(windows_);
+      r.windows = std::move(windows_);
+      result_.roughness = std::move(r);
+      result_.estimates.push_back({"road_class", "", std::move(cls)});
+    }
+    // profile.md's column order: road_class, then curve_id.
+    if (curves_) result_.estimates.push_back({"curve_id", "", std::move(curve_id)});
+  }
+
+ private:
+  AnalysisResult& result_;
+  double dt_ = 0.01;
+  const std::vector<double>* v_ = nullptr;
+  const std::vector<double>* roll_ = nullptr;
+  const std::vector<double>* s_ft_ = nullptr;
+  const std::vector<double>* s_rr_ = nullptr;
+  const std::vector<double>* yaw_ = nullptr;
+  std::optional<road::CurveEstimator> curves_;
+  std::optional<road::HillinessCounter> hilliness_;
+  std::optional<road::RoughnessEstimator> roughness_;
+  std::vector<road::RoughnessWindow> windows_;
+};
+
+// The onboard channels of kLoadsChannels the ride lacks.
+std::vector<std::string> missingLoadsChannels(const SampledRide& series) {
+  std::vector<std::string> missing;
+  for (const std::string_view c : kLoadsChannels) {
+    if (!series.column(c)) missing.emplace_back(c);
+  }
+  return missing;
+}
+
 // The customer load estimation of chapter 2 over the analysis series: the online chain of
 // loads_chain.h fed sample by sample, its delayed wheel forces put back on the input time
 // base (profile.md: estimates aligned to the input samples).
 void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, const loads::LoadsConfig& config,
-                   bool details, const AnalysisProgress& progress) {
+                   bool details, RoadPass& road, const AnalysisProgress& progress) {
   const SampledRide& series = result.series;
   std::array<const std::vector<double>*, kLoadsChannels.size()> in{};
   std::vector<std::string> missing;
@@ -135,6 +244,7 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
       }
     }
     if (out.forces) store(*out.forces);
+    road.step(k, slope[k]);
     if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
       throw AnalysisCanceled();
     }
@@ -197,7 +307,25 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
   s.duration_s = s.samples > 1 ? result.series.t_s.back() - result.series.t_s.front() : 0.0;
   s.distance_m = result.distance_m.empty() ? 0.0 : result.distance_m.back();
 
-  if (options.vehicle) estimateLoads(result, *options.vehicle, options.loads, options.details, progress);
+  // One pass over the samples: the loads chain when it can run, the road estimators beside it.
+  const std::vector<std::string> missing_loads = missingLoadsChannels(result.series);
+  const bool loads = options.vehicle && missing_loads.empty();
+  RoadPass road(result, options, loads);
+  if (loads) {
+    estimateLoads(result, *options.vehicle, options.loads, options.details, road, progress);
+  } else {
+    if (options.vehicle) {
+      result.notes.push_back("mass, slope and wheel forces not estimated: missing channel(s) " + joined(missing_loads));
+    }
+    const std::size_t n = result.series.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      road.step(k, kNaN);
+      if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
+        throw AnalysisCanceled();
+      }
+    }
+  }
+  road.finish();
   if (progress && !progress(1.0)) throw AnalysisCanceled();
   return result;
 }

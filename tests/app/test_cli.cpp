@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <set>
 
 namespace {
 
@@ -63,11 +64,30 @@ TEST(Analyze, WritesTheProfileOfTheRide) {
   // The trapezoid of the file's v column, computed with Python's csv module: 763.3414 m.
   EXPECT_NEAR(ride[QStringLiteral("distance_m")].toDouble(), 763.3414, 1e-3);
   // The log has no wheel speeds and no roll rate: the loads of chapter 2 cannot be
-  // estimated, and their sections are absent, as are those of estimators this version does
-  // not have; never faked.
-  for (const char* key : {"mass", "hilliness", "curves", "roughness", "impacts", "loads"}) {
+  // estimated, and their sections are absent, as is the hilliness that needs their slope
+  // and the sections of estimators this version does not have; never faked.
+  for (const char* key : {"mass", "hilliness", "impacts", "loads"}) {
     EXPECT_FALSE(profile.contains(QLatin1String(key))) << key;
   }
+  // v and roll are logged: the 40 m left curve from 25 s to 35 s at 50.04 km/h
+  // (make_short_ride.py) is one curve of r̄_c = 40 m and γ̄ = v Δt / r = 199.1° (eq. 3.3, 3.4).
+  const QJsonArray curves = profile[QStringLiteral("curves")][QStringLiteral("events")].toArray();
+  ASSERT_EQ(curves.size(), 1);
+  const QJsonObject curve = curves[0].toObject();
+  const double v = 50.04 / 3.6;
+  EXPECT_NEAR(curve[QStringLiteral("t_start_s")].toDouble(), 25.0, 0.02);
+  EXPECT_NEAR(curve[QStringLiteral("t_end_s")].toDouble(), 35.0, 0.02);
+  EXPECT_NEAR(curve[QStringLiteral("mean_radius_m")].toDouble(), 40.0, 0.01 * 40.0);
+  EXPECT_NEAR(curve[QStringLiteral("mean_angle_deg")].toDouble(), v * 10.0 / 40.0 * 180.0 / M_PI, 0.01 * 199.1);
+  EXPECT_NEAR(curve[QStringLiteral("curviness_rad")].toDouble(), v * 10.0 / 40.0, 0.01 * 3.475);
+  // s_ft, s_rr and yaw_rate are logged too: the road's class is estimated, one window per second.
+  const QJsonObject distance = profile[QStringLiteral("roughness")][QStringLiteral("distance_m")].toObject();
+  double total = 0.0;
+  for (const char* c : {"A", "B", "C", "D", "E", "F", "G", "H", "unknown"}) {
+    ASSERT_TRUE(distance.contains(QLatin1String(c))) << c;
+    total += distance[QLatin1String(c)].toDouble();
+  }
+  EXPECT_NEAR(total, 763.3414, 20.0);  // every whole window's distance, the last part-second left out
 }
 
 TEST(Analyze, NamesTheChannelsAMethodLacks) {
@@ -107,6 +127,103 @@ TEST(Analyze, ASimulatedRideGetsMassAndLoads) {
   for (const char* c : {"slope_est", "mass_est", "FX_ft", "FX_rr", "FY_ft", "FY_rr", "FZ_ft", "FZ_rr", "FYZ_ft", "FYZ_rr"}) {
     EXPECT_TRUE(header.contains(c)) << c;
   }
+}
+
+// A simulated ride of known curves, grades and road: the chapter 3 sections of the profile
+// and the road_class and curve_id columns of series.csv (profile.md).
+TEST(Analyze, ASimulatedRideGetsCurvesHillinessAndRoughness) {
+  QTemporaryDir dir;
+  const QString scenario = writeFile(dir, QStringLiteral("s.json"), R"({"name": "road", "seed": 7,
+    "load": {"rider_kg": 85},
+    "segments": [{"length_m": 300, "road_class": "B", "speed_kmh": 50, "slope_pct": 0},
+                 {"length_m": 600, "road_class": "B", "speed_kmh": 50, "slope_pct": 6,
+                  "curves": [{"at_m": 150, "radius_m": 40, "angle_deg": 120, "direction": "left", "clothoid_m": 10}]},
+                 {"length_m": 600, "road_class": "B", "speed_kmh": 50, "slope_pct": -6,
+                  "curves": [{"at_m": 150, "radius_m": 60, "angle_deg": 100, "direction": "right", "clothoid_m": 10}]},
+                 {"length_m": 300, "road_class": "B", "speed_kmh": 50, "slope_pct": 0}]})");
+  ASSERT_EQ(ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
+  const CommandRun r = ridescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
+                                  QStringLiteral("--out"), dir.path()});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  const QJsonObject profile = readJson(dir.filePath(QStringLiteral("profile.json")));
+
+  // Hilliness (eq. 3.9): 600 m at ±6 % climb and descend sin(atan 0.06) · 600 m = 35.9 m;
+  // within 15 % on this short ride (the grade changes are blended by the road).
+  const QJsonObject hilliness = profile[QStringLiteral("hilliness")].toObject();
+  const double h = 600.0 * std::sin(std::atan(0.06));
+  EXPECT_NEAR(hilliness[QStringLiteral("hp_m")].toDouble(), h, 0.15 * h);
+  EXPECT_NEAR(hilliness[QStringLiteral("hn_m")].toDouble(), -h, 0.15 * h);
+  const QJsonArray per_km = hilliness[QStringLiteral("per_km")].toArray();
+  ASSERT_EQ(per_km.size(), 2);  // 1.8 km: one whole kilometre and the rest
+  EXPECT_DOUBLE_EQ(per_km[1].toObject()[QStringLiteral("start_m")].toDouble(), 1000.0);
+  for (const char* key : {"start_m", "Hp_m", "Hn_m"}) EXPECT_TRUE(per_km[0].toObject().contains(QLatin1String(key)));
+
+  // Curves (eq. 3.3–3.5): the two curves, left then right, radius and angle near the road's.
+  const QJsonObject curves = profile[QStringLiteral("curves")].toObject();
+  const QJsonArray events = curves[QStringLiteral("events")].toArray();
+  ASSERT_EQ(events.size(), 2);
+  const double radius[] = {40.0, 60.0}, angle[] = {120.0, 100.0};
+  for (int i = 0; i < 2; ++i) {
+    const QJsonObject e = events[i].toObject();
+    EXPECT_NEAR(e[QStringLiteral("mean_radius_m")].toDouble(), radius[i], 0.25 * radius[i]) << i;
+    EXPECT_NEAR(e[QStringLiteral("mean_angle_deg")].toDouble(), angle[i], 0.25 * angle[i]) << i;
+    EXPECT_NEAR(e[QStringLiteral("curviness_rad")].toDouble(), angle[i] * M_PI / 180.0, 0.10 * angle[i] * M_PI / 180.0);
+    EXPECT_LT(e[QStringLiteral("t_start_s")].toDouble(), e[QStringLiteral("t_end_s")].toDouble());
+  }
+  const QJsonArray curviness = curves[QStringLiteral("per_km")].toArray();
+  ASSERT_EQ(curviness.size(), 2);
+  double c_total = 0.0;
+  for (const QJsonValue& seg : curviness) c_total += seg.toObject()[QStringLiteral("C_rad")].toDouble();
+  EXPECT_NEAR(c_total, (120.0 + 100.0) * M_PI / 180.0, 0.15 * (120.0 + 100.0) * M_PI / 180.0);
+  const QJsonObject counts = curves[QStringLiteral("radius_angle_counts")].toObject();
+  const QJsonArray rows = counts[QStringLiteral("counts")].toArray();
+  EXPECT_EQ(rows.size(), counts[QStringLiteral("radius_edges_m")].toArray().size());
+  double counted = 0.0;
+  for (const QJsonValue& row : rows) {
+    EXPECT_EQ(row.toArray().size(), counts[QStringLiteral("angle_edges_deg")].toArray().size());
+    for (const QJsonValue& x : row.toArray()) counted += x.toDouble();
+  }
+  EXPECT_EQ(counted, 2.0);
+
+  // Roughness: the road is B throughout; the windows classified are mostly B.
+  const QJsonObject roughness = profile[QStringLiteral("roughness")].toObject();
+  const QJsonObject distance = roughness[QStringLiteral("distance_m")].toObject();
+  double classified = 0.0;
+  for (const char* c : {"A", "B", "C", "D", "E", "F", "G", "H"}) classified += distance[QLatin1String(c)].toDouble();
+  EXPECT_GT(classified, 500.0);
+  EXPECT_GT(distance[QStringLiteral("B")].toDouble(), 0.6 * classified);
+  const QJsonArray segments = roughness[QStringLiteral("segments")].toArray();
+  ASSERT_FALSE(segments.isEmpty());
+  for (const QJsonValue& seg : segments) {
+    const QString c = seg.toObject()[QStringLiteral("class")].toString();
+    EXPECT_TRUE(c == QLatin1String("unknown") || (c.size() == 1 && c[0] >= QLatin1Char('A') && c[0] <= QLatin1Char('H')))
+        << c.toStdString();
+  }
+
+  // series.csv: road_class a letter or empty, curve_id 0 or the number of a kept curve.
+  QFile f(dir.filePath(QStringLiteral("series.csv")));
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> header = f.readLine().trimmed().split(',');
+  const qsizetype road_class = header.indexOf("road_class"), curve_id = header.indexOf("curve_id");
+  ASSERT_GE(road_class, 0);
+  ASSERT_GE(curve_id, 0);
+  EXPECT_LT(header.indexOf("FYZ_rr"), road_class);
+  EXPECT_LT(road_class, curve_id);
+  int b_rows = 0, rows_total = 0;
+  std::set<int> ids;
+  while (!f.atEnd()) {
+    const QList<QByteArray> row = f.readLine().trimmed().split(',');
+    ASSERT_EQ(row.size(), header.size());
+    ++rows_total;
+    const QByteArray& c = row[road_class];
+    EXPECT_TRUE(c.isEmpty() || (c.size() == 1 && c[0] >= 'A' && c[0] <= 'H')) << c.toStdString();
+    if (c == "B") ++b_rows;
+    bool ok = false;
+    ids.insert(row[curve_id].toInt(&ok));
+    EXPECT_TRUE(ok) << row[curve_id].toStdString();
+  }
+  EXPECT_GT(b_rows, rows_total / 3);
+  EXPECT_EQ(ids, (std::set<int>{0, 1, 2}));
 }
 
 TEST(Analyze, SeriesIsTheRideOnTheAnalysisBaseInSIUnits) {

@@ -109,8 +109,12 @@ TEST(TuningTable, CoversEveryFieldOfTheTuningStructs) {
   EXPECT_EQ(roundUp8(bytesOf("driveline")), sizeof(loads::DrivelineTuning));
   EXPECT_EQ(roundUp8(bytesOf("preprocessing")), sizeof(loads::PreprocessorSettings));
   EXPECT_EQ(roundUp8(bytesOf("forces")), sizeof(loads::WheelForceSettings));
+  EXPECT_EQ(roundUp8(bytesOf("curves")), sizeof(road::CurveEstimatorTuning));
+  EXPECT_EQ(roundUp8(bytesOf("hilliness")), sizeof(road::HillinessTuning));
+  EXPECT_EQ(roundUp8(bytesOf("roughness")), sizeof(road::RoughnessTuning));
   EXPECT_EQ(sizeof(loads::SlopeEstimatorTuning) + sizeof(loads::MassEstimatorTuning) + sizeof(loads::DrivelineTuning) +
-                sizeof(loads::PreprocessorSettings) + sizeof(loads::WheelForceSettings) + roundUp8(bytesOf("rainflow")),
+                sizeof(loads::PreprocessorSettings) + sizeof(loads::WheelForceSettings) + roundUp8(bytesOf("rainflow")) +
+                sizeof(road::CurveEstimatorTuning) + sizeof(road::HillinessTuning) + sizeof(road::RoughnessTuning),
             sizeof(loads::LoadsConfig))
       << "a field of LoadsConfig itself has no row in the table";
 }
@@ -145,6 +149,31 @@ TEST(TuningTable, KeysReachTheirOwnFields) {
   EXPECT_EQ(c.residue, loads::ResidueMethod::kHalfCycles);
 }
 
+TEST(TuningTable, TheRoadEstimatorsKeysReachTheirOwnFields) {
+  const loads::LoadsConfig c = parseTuningObject(
+      json(R"({"curves": {"start_roll_deg": 6, "min_mean_angle_deg": 45},
+               "hilliness": {"scoring_length_m": 500},
+               "roughness": {"max_yaw_rate_radps": 0.2, "tukey_r": 0.1, "min_points_per_band": 2, "use_rear": false}})"),
+      "bike.json");
+  EXPECT_EQ(c.curves.start_roll_deg, 6.0);
+  EXPECT_EQ(c.curves.end_roll_deg, road::CurveEstimatorTuning{}.end_roll_deg);
+  EXPECT_EQ(c.curves.min_mean_angle_deg, 45.0);
+  EXPECT_EQ(c.curves.scoring_length_m, 1000.0);  // eq. 3.7: l = 1 km
+  EXPECT_EQ(c.hilliness.scoring_length_m, 500.0);
+  EXPECT_EQ(c.roughness.max_yaw_rate_radps, 0.2);
+  EXPECT_EQ(c.slope.max_yaw_rate_radps, loads::SlopeEstimatorTuning{}.max_yaw_rate_radps);  // same name, other group
+  EXPECT_EQ(c.roughness.tukey_r, 0.1);
+  EXPECT_EQ(c.roughness.min_points_per_band, 2u);
+  EXPECT_FALSE(c.roughness.use_rear);
+  EXPECT_TRUE(c.roughness.use_front);
+  // The thesis' values as defaults: Tukey r = 0.05 and v ≥ 3 m/s (section 4.4.2), 1 s windows.
+  const loads::LoadsConfig d = parseTuningObject({}, "bike.json");
+  EXPECT_EQ(d.roughness.tukey_r, 0.05);
+  EXPECT_EQ(d.roughness.min_speed_mps, 3.0);
+  EXPECT_EQ(d.roughness.window_s, 1.0);
+  EXPECT_EQ(d.curves.min_mean_angle_deg, 60.0);  // section 3.3
+}
+
 TEST(TuningTable, RoundTripOfEveryValue) {
   // Every key set to a value other than its default, written out and read back.
   QJsonObject in = tuningToJson(loads::LoadsConfig{});
@@ -170,7 +199,7 @@ TEST(TuningTable, UnknownKeyNamesFileKeyAndTheValidOnes) {
   EXPECT_THAT(m, ::testing::Not(HasSubstr("min_traction_force_N")));  // a mass key
   EXPECT_THAT(refusal(json(R"({"slop": {}})")),
               StartsWith("bike.json: tuning.slop: unknown group (valid: slope, mass, driveline, preprocessing, forces, "
-                         "rainflow)"));
+                         "rainflow, curves, hilliness, roughness)"));
   // The keys of the later chapters' estimators are not read by this version.
   EXPECT_THAT(refusal(json(R"({"tukey_taper": 0.05})")), StartsWith("bike.json: tuning.tukey_taper: unknown group"));
 }
@@ -190,6 +219,16 @@ TEST(TuningTable, WrongTypeOrRangeNamesTheKey) {
             "bike.json: tuning.rainflow.residue: must be one of \"ignore\", \"half_cycles\", \"repeated\"");
   EXPECT_EQ(refusal(json(R"({"rainflow": {"fyz_lower_N": 30000}})")),
             "bike.json: tuning.rainflow.fyz_upper_N: must be above fyz_lower_N");
+  EXPECT_EQ(refusal(json(R"({"curves": {"end_roll_deg": 6}})")),
+            "bike.json: tuning.curves.end_roll_deg: must be at most start_roll_deg");
+  EXPECT_EQ(refusal(json(R"({"roughness": {"min_frequency_hz": 60}})")),
+            "bike.json: tuning.roughness.max_frequency_hz: must be above min_frequency_hz");
+  EXPECT_EQ(refusal(json(R"({"roughness": {"stack_min_speed_mps": 80}})")),
+            "bike.json: tuning.roughness.stack_max_speed_mps: must be above stack_min_speed_mps");
+  EXPECT_EQ(refusal(json(R"({"roughness": {"tukey_r": 1.5}})")),
+            "bike.json: tuning.roughness.tukey_r: must be a number from 0 to 1");
+  EXPECT_EQ(refusal(json(R"({"roughness": {"use_front": 1}})")),
+            "bike.json: tuning.roughness.use_front: expected true or false");
 }
 
 std::string referenceWithTuning(const std::string& tuning) {

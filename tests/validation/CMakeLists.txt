@@ -3,3 +3,4 @@
 ridescope_gtest(test_validation_loads SOURCES test_loads_validation.cpp LIBS ridescope::importers)
 ridescope_gtest(test_validation_wheel_forces SOURCES test_wheel_forces_validation.cpp LIBS ridescope::importers)
 ridescope_gtest(test_validation_road SOURCES test_road_validation.cpp LIBS ridescope::importers)
+ridescope_gtest(test_validation_road_profile SOURCES test_road_profile_validation.cpp LIBS ridescope::importers)

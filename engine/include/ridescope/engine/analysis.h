@@ -6,6 +6,9 @@
 #include "ridescope/engine/loads/loads_chain.h"
 #include "ridescope/engine/resample.h"
 #include "ridescope/engine/ride.h"
+#include "ridescope/engine/road/curve_estimator.h"
+#include "ridescope/engine/road/hilliness.h"
+#include "ridescope/engine/road/roughness_estimator.h"
 #include "ridescope/engine/vehicle.h"
 
 #include <array>
@@ -22,6 +25,8 @@ struct AnalysisOptions {
   ResampleOptions resample;
   // The vehicle the estimators of chapter 2 need; without one only the ride is summarised.
   std::optional<VehicleParameters> vehicle;
+  // The estimators' tuning (the vehicle file's `tuning`), the road estimators' included
+  // (loads.curves, loads.hilliness, loads.roughness).
   loads::LoadsConfig loads;
   // Also fill AnalysisResult::details (the views' estimator internals and force parts).
   bool details = false;
@@ -47,6 +52,29 @@ struct LoadsSummary {
   std::vector<loads::FromToMatrix> matrices;
 };
 
+// The `hilliness` section (section 3.4, eq. 3.8–3.10) from the estimated slope slope_est.
+struct HillinessSummary {
+  double hp_m = 0.0;
+  double hn_m = 0.0;  // negative
+  std::vector<road::HillinessSegment> per_km;
+};
+
+// The `curves` section (section 3.3, eq. 3.1–3.7): the kept curves, C per scoring segment
+// and the r̄_c–γ̄ count.
+struct CurvesSummary {
+  std::vector<road::CurveEvent> events;
+  std::vector<road::CurvinessSegment> per_km;
+  road::RadiusAngleCounts counts;
+};
+
+// The `roughness` section (section 3.5.4, 4.4): distance per ISO 8608 class (A … H, then
+// unknown), every classified window, and the windows merged into segments of one class.
+struct RoughnessSummary {
+  std::array<double, road::kRoadClassCount + 1> distance_m{};
+  std::vector<road::RoughnessWindow> windows;
+  std::vector<road::RoughnessSegment> segments;
+};
+
 // An estimated series on the analysis time base (profile.md's series.csv columns).
 struct EstimatedSeries {
   std::string name;
@@ -69,7 +97,15 @@ struct AnalysisResult {
   // Chapter 2, when a vehicle was given and the ride has kLoadsChannels.
   std::optional<MassSummary> mass;
   std::optional<LoadsSummary> loads;
-  std::vector<EstimatedSeries> estimates;  // slope_est, mass_est, FX_ft … FYZ_rr
+  // Chapter 3: curves need v and roll, hilliness the slope estimate, roughness the vehicle
+  // and v, s_ft, s_rr, yaw_rate.
+  std::optional<HillinessSummary> hilliness;
+  std::optional<CurvesSummary> curves;
+  std::optional<RoughnessSummary> roughness;
+  // slope_est, mass_est, FX_ft … FYZ_rr; road_class (road::index of the class of the window
+  // a sample lies in, NaN for unknown or no window: a categorical series, see
+  // kRoadClassLabels) and curve_id (0 outside kept curves).
+  std::vector<EstimatedSeries> estimates;
   const EstimatedSeries* estimate(std::string_view name) const;
   // With AnalysisOptions::details, on the same time base: slope_est_sigma (rad, √ of the
   // slope KF's variance), mass_est_sigma (kg), mass_active (1 while the mass EKF updates,
@@ -80,6 +116,10 @@ struct AnalysisResult {
   // What the analysis could not do, for the user (e.g. the channels a method lacks).
   std::vector<std::string> notes;
 };
+
+// The labels of the `road_class` series' values 0 … 7.
+inline constexpr std::array<std::string_view, road::kRoadClassCount> kRoadClassLabels{"A", "B", "C", "D",
+                                                                                    "E", "F", "G", "H"};
 
 // A ride lacking a channel the analysis needs; names every missing channel.
 class MissingChannels : public std::runtime_error {

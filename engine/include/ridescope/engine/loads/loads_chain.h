@@ -12,6 +12,9 @@
 #include "ridescope/engine/loads/rainflow.h"
 #include "ridescope/engine/loads/slope_estimator.h"
 #include "ridescope/engine/loads/wheel_forces.h"
+#include "ridescope/engine/road/curve_estimator.h"
+#include "ridescope/engine/road/hilliness.h"
+#include "ridescope/engine/road/roughness_estimator.h"
 #include "ridescope/engine/vehicle.h"
 
 #include <array>
@@ -39,6 +42,12 @@ struct LoadsConfig {
   double fyz_lower_N = 0.0, fyz_upper_N = 24000.0;
   double damage_exponent = kDefaultDamageExponent;
   ResidueMethod residue = kDefaultResidueMethod;
+  // The road estimators of chapter 3 that the analysis runs beside the chain (analysis.cpp;
+  // the chain itself does not read them): one configuration, read from the vehicle file's
+  // `tuning` (tuning_file.h), for everything the analysis estimates.
+  road::CurveEstimatorTuning curves;
+  road::HillinessTuning hilliness;
+  road::RoughnessTuning roughness;
 };
 
 // One sample of the onboard signals (channels.md), SI units.
