@@ -14,8 +14,10 @@ Ride withEstimates(const Ride& ride, const AnalysisResult& result) {
   for (const auto* list : {&result.estimates, &result.details}) {
     for (const EstimatedSeries& e : *list) {
       if (out.has(e.name)) continue;  // a ride analysed before keeps its first estimates
-      // The estimator's on/off flags are held between samples, like the gear.
-      const bool flag = e.name == "mass_active" || e.name == "mass_converged";
+      // The estimator's on/off flags, the road class and the curve id are held between
+      // samples, like the gear.
+      const bool flag = e.name == "mass_active" || e.name == "mass_converged" || e.name == "road_class" ||
+                        e.name == "curve_id";
       out.addChannel(Channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived,
                              flag ? Interpolation::Step : Interpolation::Linear));
     }
