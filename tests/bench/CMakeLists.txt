@@ -50,3 +50,8 @@ ridescope_warnings(bench_motorcycle)
 add_executable(bench_rainflow bench_rainflow.cpp)
 target_link_libraries(bench_rainflow PRIVATE ridescope::engine benchmark::benchmark)
 ridescope_warnings(bench_rainflow)
+
+# The whole analysis of the bundled sample ride (resampling, load chain, road estimators).
+add_executable(bench_analysis bench_analysis.cpp)
+target_link_libraries(bench_analysis PRIVATE ridescope::importers benchmark::benchmark)
+ridescope_warnings(bench_analysis)
