@@ -1,6 +1,8 @@
 // The headless command line as a user runs it: the real executable, its exit statuses,
 // its files and its messages (cli.md).
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -16,41 +18,18 @@
 
 namespace {
 
-struct CommandRun {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
-CommandRun ridescope(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), args);
-  EXPECT_TRUE(p.waitForFinished(120'000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
-}
+using ridescope::test::readJson;
+using ridescope::test::writeFile;
+using ridescope::test::CommandRun;
+using ridescope::test::runRidescope;
 
 QString shortRide() { return QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/rides/short_ride.csv"); }
-
-QJsonObject readJson(const QString& path) {
-  QFile f(path);
-  EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
-  return QJsonDocument::fromJson(f.readAll()).object();
-}
-
-QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
-  const QString path = dir.filePath(name);
-  QFile f(path);
-  EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-  f.write(text);
-  return path;
-}
 
 }  // namespace
 
 TEST(Analyze, WritesTheProfileOfTheRide) {
   QTemporaryDir out;
-  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const QJsonObject profile = readJson(out.filePath(QStringLiteral("profile.json")));
   EXPECT_EQ(profile[QStringLiteral("schema")].toString(), QStringLiteral("ridescope.profile/1"));
@@ -92,7 +71,7 @@ TEST(Analyze, WritesTheProfileOfTheRide) {
 
 TEST(Analyze, NamesTheChannelsAMethodLacks) {
   QTemporaryDir out;
-  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path()});
   ASSERT_EQ(r.status, 0);
   EXPECT_TRUE(r.err.contains(QStringLiteral("'roll_rate', 'omega_ft', 'omega_rr'"))) << r.err.toStdString();
 }
@@ -102,8 +81,8 @@ TEST(Analyze, ASimulatedRideGetsMassAndLoads) {
   const QString scenario = writeFile(dir, QStringLiteral("s.json"), R"({"name": "loads", "seed": 4,
     "segments": [{"length_m": 400, "road_class": "B", "speed_kmh": 50, "slope_pct": 3},
                  {"length_m": 400, "road_class": "C", "speed_kmh": 40, "slope_pct": -3}]})");
-  ASSERT_EQ(ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
-  const CommandRun r = ridescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
+  ASSERT_EQ(runRidescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
                                   QStringLiteral("--out"), dir.path()});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const QJsonObject profile = readJson(dir.filePath(QStringLiteral("profile.json")));
@@ -141,8 +120,8 @@ TEST(Analyze, ASimulatedRideGetsCurvesHillinessAndRoughness) {
                  {"length_m": 600, "road_class": "B", "speed_kmh": 50, "slope_pct": -6,
                   "curves": [{"at_m": 150, "radius_m": 60, "angle_deg": 100, "direction": "right", "clothoid_m": 10}]},
                  {"length_m": 300, "road_class": "B", "speed_kmh": 50, "slope_pct": 0}]})");
-  ASSERT_EQ(ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
-  const CommandRun r = ridescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
+  ASSERT_EQ(runRidescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), dir.path()}).status, 0);
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), dir.filePath(QStringLiteral("ride.csv")),
                                   QStringLiteral("--out"), dir.path()});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const QJsonObject profile = readJson(dir.filePath(QStringLiteral("profile.json")));
@@ -228,7 +207,7 @@ TEST(Analyze, ASimulatedRideGetsCurvesHillinessAndRoughness) {
 
 TEST(Analyze, SeriesIsTheRideOnTheAnalysisBaseInSIUnits) {
   QTemporaryDir out;
-  ASSERT_EQ(ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(),
+  ASSERT_EQ(runRidescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(),
                        QStringLiteral("--format"), QStringLiteral("csv")})
                 .status,
             0);
@@ -252,7 +231,7 @@ TEST(Analyze, SeriesIsTheRideOnTheAnalysisBaseInSIUnits) {
 
 TEST(Analyze, JsonOnStdout) {
   QTemporaryDir out;
-  const CommandRun r = ridescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), shortRide(), QStringLiteral("--out"), out.path(), QStringLiteral("--json")});
   ASSERT_EQ(r.status, 0);
   QJsonParseError error;
   const QJsonObject doc = QJsonDocument::fromJson(r.out.toUtf8(), &error).object();
@@ -265,7 +244,7 @@ TEST(Analyze, BadFileIsExitThreeWithFileAndLineAndWritesNothing) {
   QTemporaryDir dir;
   const QString bad = writeFile(dir, QStringLiteral("bad.csv"), "t,v\n0,1\n0.01,2,3\n");
   const QString out = dir.filePath(QStringLiteral("out"));
-  const CommandRun r = ridescope({QStringLiteral("analyze"), bad, QStringLiteral("--out"), out});
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), bad, QStringLiteral("--out"), out});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(bad + QStringLiteral(":3:"))) << r.err.toStdString();
   EXPECT_FALSE(QDir(out).exists());
@@ -273,7 +252,7 @@ TEST(Analyze, BadFileIsExitThreeWithFileAndLineAndWritesNothing) {
 
 TEST(Analyze, MissingFileIsBadInput) {
   QTemporaryDir out;
-  const CommandRun r = ridescope({QStringLiteral("analyze"), QStringLiteral("no-such-ride.csv"), QStringLiteral("--out"), out.path()});
+  const CommandRun r = runRidescope({QStringLiteral("analyze"), QStringLiteral("no-such-ride.csv"), QStringLiteral("--out"), out.path()});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(QStringLiteral("no-such-ride.csv")));
 }
@@ -291,7 +270,7 @@ TEST(Usage, ErrorsAreExitTwo) {
                                   QStringList{QStringLiteral("analyze"), ride, QStringLiteral("--out"), out.path(),
                                               QStringLiteral("--format"), QStringLiteral("pdf")},
                                   QStringList{QStringLiteral("fleet"), ride, QStringLiteral("--out"), out.path()}}) {
-    const CommandRun r = ridescope(args);
+    const CommandRun r = runRidescope(args);
     EXPECT_EQ(r.status, 2) << args.join(QLatin1Char(' ')).toStdString();
     EXPECT_TRUE(r.err.startsWith(QStringLiteral("ridescope: "))) << r.err.toStdString();
   }
@@ -299,13 +278,13 @@ TEST(Usage, ErrorsAreExitTwo) {
 }
 
 TEST(Usage, HelpListsEveryCommandOfTheSpec) {
-  const CommandRun r = ridescope({QStringLiteral("--help")});
+  const CommandRun r = runRidescope({QStringLiteral("--help")});
   EXPECT_EQ(r.status, 0);
   for (const char* c : {"analyze", "convert", "plot", "simulate", "validate", "rainflow", "roadgen", "roadclass",
                         "train", "cv", "predict", "fleet", "export"}) {
     EXPECT_TRUE(r.out.contains(QStringLiteral("ridescope %1").arg(QLatin1String(c)))) << c;
   }
-  const CommandRun sub = ridescope({QStringLiteral("analyze"), QStringLiteral("--help")});
+  const CommandRun sub = runRidescope({QStringLiteral("analyze"), QStringLiteral("--help")});
   EXPECT_EQ(sub.status, 0);
   EXPECT_TRUE(sub.out.startsWith(QStringLiteral("Usage: ridescope analyze")));
 }
@@ -313,7 +292,7 @@ TEST(Usage, HelpListsEveryCommandOfTheSpec) {
 TEST(Plot, RendersTheStackedPlotsToAPngOfTheGivenSize) {
   QTemporaryDir out;
   const QString png = out.filePath(QStringLiteral("plots.png"));
-  const CommandRun r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,ax+ay,roll"),
+  const CommandRun r = runRidescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,ax+ay,roll"),
                            QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--png"), png});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   QFile f(png);
@@ -331,7 +310,7 @@ TEST(Plot, RendersTheStackedPlotsToAPngOfTheGivenSize) {
 
 TEST(Plot, UnknownChannelIsBadInput) {
   QTemporaryDir out;
-  const CommandRun r = ridescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,warp_factor"),
+  const CommandRun r = runRidescope({QStringLiteral("plot"), shortRide(), QStringLiteral("--channels"), QStringLiteral("v,warp_factor"),
                            QStringLiteral("--png"), out.filePath(QStringLiteral("p.png"))});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(QStringLiteral("warp_factor")));
@@ -343,13 +322,13 @@ TEST(Simulate, WritesTheRideTheTruthAndTheTrack) {
   const QString scenario = writeFile(dir, QStringLiteral("s.json"), R"({"name": "short", "seed": 2,
     "segments": [{"length_m": 200, "road_class": "B", "speed_kmh": 40}]})");
   const QString out = dir.filePath(QStringLiteral("out"));
-  const CommandRun r = ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out, QStringLiteral("--json")});
+  const CommandRun r = runRidescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out, QStringLiteral("--json")});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const QJsonObject doc = QJsonDocument::fromJson(r.out.toUtf8()).object();
   EXPECT_GT(doc[QStringLiteral("duration_s")].toDouble(), 200.0 / (40 / 3.6));
   for (const char* f : {"ride.csv", "truth.csv", "ride.gpx"}) EXPECT_TRUE(QFile::exists(QDir(out).filePath(QLatin1String(f)))) << f;
   // The simulated log reads back as a ride and analyses like any other.
-  const CommandRun a = ridescope({QStringLiteral("analyze"), QDir(out).filePath(QStringLiteral("ride.csv")),
+  const CommandRun a = runRidescope({QStringLiteral("analyze"), QDir(out).filePath(QStringLiteral("ride.csv")),
                                   QStringLiteral("--out"), out, QStringLiteral("--json")});
   ASSERT_EQ(a.status, 0) << a.err.toStdString();
   const double distance = QJsonDocument::fromJson(a.out.toUtf8()).object()[QStringLiteral("profile")][QStringLiteral("ride")]
@@ -375,7 +354,7 @@ TEST(Simulate, BadScenariosAreExitThreeWithTheKey) {
   for (const auto& c : cases) {
     const QString scenario = writeFile(dir, QStringLiteral("bad%1.json").arg(i++), c.json);
     const QString out = dir.filePath(QStringLiteral("out%1").arg(i));
-    const CommandRun r = ridescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out});
+    const CommandRun r = runRidescope({QStringLiteral("simulate"), scenario, QStringLiteral("--out"), out});
     EXPECT_EQ(r.status, 3) << c.key << ": " << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("'%1'").arg(QLatin1String(c.key)))) << r.err.toStdString();
     EXPECT_FALSE(QDir(out).exists()) << c.key;

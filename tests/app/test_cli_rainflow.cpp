@@ -1,6 +1,8 @@
 // `ridescope rainflow` as a user runs it (cli.md): the ASTM E1049 Fig. 6 history as a
 // one-column CSV, a ride log, and files it must refuse.
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <QFile>
@@ -12,27 +14,14 @@
 
 namespace {
 
-struct RainflowRun {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
+using RainflowRun = ridescope::test::CommandRun;
 RainflowRun rainflow(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), QStringList{QStringLiteral("rainflow")} + args);
-  EXPECT_TRUE(p.waitForFinished(120'000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
+  return ridescope::test::runRidescope(QStringList{QStringLiteral("rainflow")} + args);
+}
+QString writeCsv(const QTemporaryDir& dir, const QByteArray& text) {
+  return ridescope::test::writeFile(dir, QStringLiteral("series.csv"), text);
 }
 
-QString writeCsv(const QTemporaryDir& dir, const QByteArray& text) {
-  const QString path = dir.filePath(QStringLiteral("series.csv"));
-  QFile f(path);
-  EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-  f.write(text);
-  return path;
-}
 
 // ASTM E1049-85 Fig. 6 (reference/rainflow/astm_e1049_fig6.json).
 const QByteArray kAstmCsv = "load\n-2\n1\n-3\n5\n-1\n3\n-4\n4\n-2\n";

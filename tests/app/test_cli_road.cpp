@@ -2,6 +2,8 @@
 // every ISO 8608 class classified as their class, the IRI of a sinusoid against the golden
 // car's closed-form steady-state response (ASTM E1926), and the inputs they must refuse.
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <QFile>
@@ -17,27 +19,10 @@
 
 namespace {
 
-struct RoadRun {
-  int status = -1;
-  QString out;
-  QString err;
-};
+using ridescope::test::writeFile;
+using RoadRun = ridescope::test::CommandRun;
+using ridescope::test::runRidescope;
 
-RoadRun ridescope(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), args);
-  EXPECT_TRUE(p.waitForFinished(120'000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
-}
-
-QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
-  const QString path = dir.filePath(name);
-  QFile f(path);
-  EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-  f.write(text);
-  return path;
-}
 
 TEST(CliRoad, RoadgenProfileOfEveryClassIsClassifiedAsThatClass) {
   QTemporaryDir dir;
@@ -46,7 +31,7 @@ TEST(CliRoad, RoadgenProfileOfEveryClassIsClassifiedAsThatClass) {
   for (const char* letter : {"A", "B", "C", "D", "E", "F", "G", "H"}) {
     SCOPED_TRACE(letter);
     const QString csv = dir.filePath(QStringLiteral("%1.csv").arg(QLatin1String(letter)));
-    const RoadRun gen = ridescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QLatin1String(letter),
+    const RoadRun gen = runRidescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QLatin1String(letter),
                                    QStringLiteral("--length"), QStringLiteral("1000"), QStringLiteral("--out"), csv});
     ASSERT_EQ(gen.status, 0) << gen.err.toStdString();
     QFile f(csv);
@@ -54,7 +39,7 @@ TEST(CliRoad, RoadgenProfileOfEveryClassIsClassifiedAsThatClass) {
     EXPECT_EQ(f.readLine(), QByteArray("x,z\n"));
     EXPECT_TRUE(f.readLine().startsWith("0,"));
     f.close();
-    const RoadRun cls = ridescope({QStringLiteral("roadclass"), csv, QStringLiteral("--json")});
+    const RoadRun cls = runRidescope({QStringLiteral("roadclass"), csv, QStringLiteral("--json")});
     ASSERT_EQ(cls.status, 0) << cls.err.toStdString();
     const QJsonObject doc = QJsonDocument::fromJson(cls.out.toUtf8()).object();
     EXPECT_EQ(doc[QStringLiteral("class")].toString(), QLatin1String(letter));
@@ -75,7 +60,7 @@ TEST(CliRoad, RoadgenIsReproducibleBySeed) {
     QStringList args{QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("c"), QStringLiteral("--length"),
                      QStringLiteral("50"), QStringLiteral("--dx"), QStringLiteral("0.1"), QStringLiteral("--out"), path};
     if (!seed.isEmpty()) args << QStringLiteral("--seed") << seed;
-    EXPECT_EQ(ridescope(args).status, 0);
+    EXPECT_EQ(runRidescope(args).status, 0);
     QFile f(path);
     EXPECT_TRUE(f.open(QIODevice::ReadOnly));
     return f.readAll();
@@ -110,7 +95,7 @@ TEST(CliRoad, IriOfASinusoidIsTheGoldenCarsClosedFormResponse) {
            QByteArray::number(a * std::sin(2.0 * std::numbers::pi * i * dx / lambda), 'g', 17) + '\n';
   }
   QTemporaryDir dir;
-  const RoadRun r = ridescope({QStringLiteral("roadclass"), writeFile(dir, QStringLiteral("sine.csv"), csv),
+  const RoadRun r = runRidescope({QStringLiteral("roadclass"), writeFile(dir, QStringLiteral("sine.csv"), csv),
                                QStringLiteral("--json")});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   const double a_eff = a * std::sin(std::numbers::pi * 5 * dx / lambda) / (5 * std::sin(std::numbers::pi * dx / lambda));
@@ -123,11 +108,11 @@ TEST(CliRoad, IriOfASinusoidIsTheGoldenCarsClosedFormResponse) {
 TEST(CliRoad, TextSummaryNamesTheClassesAndTheIri) {
   QTemporaryDir dir;
   const QString csv = dir.filePath(QStringLiteral("d.csv"));
-  ASSERT_EQ(ridescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("D"), QStringLiteral("--length"),
+  ASSERT_EQ(runRidescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("D"), QStringLiteral("--length"),
                        QStringLiteral("500"), QStringLiteral("--out"), csv})
                 .status,
             0);
-  const RoadRun r = ridescope({QStringLiteral("roadclass"), csv, QStringLiteral("--lateral"), QStringLiteral("0")});
+  const RoadRun r = runRidescope({QStringLiteral("roadclass"), csv, QStringLiteral("--lateral"), QStringLiteral("0")});
   ASSERT_EQ(r.status, 0) << r.err.toStdString();
   EXPECT_TRUE(r.out.contains(QStringLiteral("eq. 3.33"))) << r.out.toStdString();
   EXPECT_TRUE(r.out.contains(QStringLiteral("G_d(n0)")));
@@ -138,26 +123,26 @@ TEST(CliRoad, RefusesBadInputAndUsage) {
   QTemporaryDir dir;
   // Bad input: exit 3 with FILE:LINE.
   const QString bad = writeFile(dir, QStringLiteral("bad.csv"), "x,z\n0,0\n0.05,oops\n0.1,0\n");
-  RoadRun r = ridescope({QStringLiteral("roadclass"), bad});
+  RoadRun r = runRidescope({QStringLiteral("roadclass"), bad});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(bad + QStringLiteral(":3:"))) << r.err.toStdString();
   const QString back = writeFile(dir, QStringLiteral("back.csv"), "x,z\n0,0\n0.05,0\n0.05,0\n");
-  r = ridescope({QStringLiteral("roadclass"), back});
+  r = runRidescope({QStringLiteral("roadclass"), back});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(back + QStringLiteral(":4:"))) << r.err.toStdString();
   const QString noz = writeFile(dir, QStringLiteral("noz.csv"), "x,y\n0,0\n1,0\n");
-  r = ridescope({QStringLiteral("roadclass"), noz});
+  r = runRidescope({QStringLiteral("roadclass"), noz});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(noz + QStringLiteral(":1:"))) << r.err.toStdString();
   const QString shortp = writeFile(dir, QStringLiteral("short.csv"), "x,z\n0,0\n1,0.001\n2,0\n");
-  r = ridescope({QStringLiteral("roadclass"), shortp});
+  r = runRidescope({QStringLiteral("roadclass"), shortp});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(r.err.contains(shortp)) << r.err.toStdString();
-  EXPECT_EQ(ridescope({QStringLiteral("roadclass"), dir.filePath(QStringLiteral("none.csv"))}).status, 3);
+  EXPECT_EQ(runRidescope({QStringLiteral("roadclass"), dir.filePath(QStringLiteral("none.csv"))}).status, 3);
 
   // Usage: exit 2, and nothing written.
   const QString good = writeFile(dir, QStringLiteral("good.csv"), "x,z\n0,0\n1,0\n");
-  r = ridescope({QStringLiteral("roadclass"), good, QStringLiteral("--lateral"), QStringLiteral("1.5")});
+  r = runRidescope({QStringLiteral("roadclass"), good, QStringLiteral("--lateral"), QStringLiteral("1.5")});
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.err.contains(QStringLiteral("not available"))) << r.err.toStdString();
   const QString out = dir.filePath(QStringLiteral("out.csv"));
@@ -168,14 +153,14 @@ TEST(CliRoad, RefusesBadInputAndUsage) {
                                   QStringList{QStringLiteral("--class"), QStringLiteral("A"), QStringLiteral("--length"), QStringLiteral("10"),
                                               QStringLiteral("--seed"), QStringLiteral("x")},
                                   QStringList{QStringLiteral("--length"), QStringLiteral("10")}}) {
-    EXPECT_EQ(ridescope(QStringList{QStringLiteral("roadgen")} + args + QStringList{QStringLiteral("--out"), out}).status, 2)
+    EXPECT_EQ(runRidescope(QStringList{QStringLiteral("roadgen")} + args + QStringList{QStringLiteral("--out"), out}).status, 2)
         << args.join(QLatin1Char(' ')).toStdString();
   }
   EXPECT_FALSE(QFile::exists(out));
-  EXPECT_EQ(ridescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("A"), QStringLiteral("--length"),
+  EXPECT_EQ(runRidescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("A"), QStringLiteral("--length"),
                        QStringLiteral("10")}).status, 2);  // no --out
   // An unwritable target: exit 1, nothing left behind.
-  EXPECT_EQ(ridescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("A"), QStringLiteral("--length"),
+  EXPECT_EQ(runRidescope({QStringLiteral("roadgen"), QStringLiteral("--class"), QStringLiteral("A"), QStringLiteral("--length"),
                        QStringLiteral("10"), QStringLiteral("--out"), dir.filePath(QStringLiteral("no/such/dir.csv"))})
                 .status,
             1);

@@ -2,6 +2,8 @@
 // validation rides, its exit statuses and DIR/validation.json; and `analyze` taking the
 // vehicle file's tuning.
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -18,25 +20,11 @@
 
 namespace {
 
-struct ValidateRun {
-  int status = -1;
-  QString out;
-  QString err;
-};
+using ridescope::test::readJson;
+using ValidateRun = ridescope::test::CommandRun;
+// A whole validation takes seconds; allow it ten minutes on a loaded machine.
+ValidateRun run(const QStringList& args) { return ridescope::test::runRidescope(args, 600'000); }
 
-ValidateRun run(const QStringList& args) {
-  QProcess p;
-  p.start(QStringLiteral(RIDESCOPE_EXECUTABLE), args);
-  EXPECT_TRUE(p.waitForFinished(600'000));
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
-}
-
-QJsonObject readJson(const QString& path) {
-  QFile f(path);
-  EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
-  return QJsonDocument::fromJson(f.readAll()).object();
-}
 
 TEST(Validate, ImpactsAreNotInThisVersion) {
   QTemporaryDir out;
