@@ -7,13 +7,13 @@ ridescope_warnings(bench_csv)
 # Replot of the review window's plots: 3.6 M samples (10 h at 100 Hz) into 1600 × 400.
 if(RIDESCOPE_BUILD_GUI)
   find_package(benchmark REQUIRED)
-  add_executable(bench_plot bench_plot.cpp)
+  add_executable(bench_plot bench_plot.cpp gui_bench_main.cpp)
   target_link_libraries(bench_plot PRIVATE ridescope::widgets benchmark::benchmark)
   ridescope_warnings(bench_plot)
   ridescope_qt_definitions(bench_plot)
 
   # The load views on a 1 h ride: rainflow matrices drawn and recounted, slope and mass views.
-  add_executable(bench_load_views bench_load_views.cpp)
+  add_executable(bench_load_views bench_load_views.cpp gui_bench_main.cpp)
   target_link_libraries(bench_load_views PRIVATE ridescope::widgets benchmark::benchmark)
   ridescope_warnings(bench_load_views)
   ridescope_qt_definitions(bench_load_views)

@@ -94,13 +94,3 @@ void BM_CursorMove(benchmark::State& state) {
 BENCHMARK(BM_CursorMove)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  qputenv("QT_QPA_PLATFORM", QByteArrayLiteral("offscreen"));
-  QApplication app(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
