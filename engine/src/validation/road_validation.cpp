@@ -143,29 +143,24 @@ HillinessRow validateHilliness(const std::string& name, const Ride& ride, const 
   options.vehicle = vehicle;
   options.loads = tuning;
   const AnalysisResult r = analyzeRide(ride, options);
-  const EstimatedSeries* slope = r.estimate("slope_est");
-  if (!slope) {
-    throw std::runtime_error("the analysis gave no slope estimate" +
+  if (!r.hilliness) {
+    throw std::runtime_error("the analysis gave no hilliness" +
                              (r.notes.empty() ? std::string() : ": " + r.notes.front()));
   }
   const std::vector<double>* truth = r.series.column("true_slope");
   if (!truth) throw std::runtime_error("the ride has no truth channel 'true_slope'");
   const std::vector<double>& s = r.distance_m;
-  road::HillinessCounter estimated, exact;
-  for (std::size_t k = 1; k < s.size(); ++k) {
-    const double ds = s[k] - s[k - 1];
-    estimated.step(ds, slope->values[k]);
-    exact.step(ds, (*truth)[k]);
-  }
-  estimated.finish();
+  // The truth: eq. 3.9 over the same distance steps with the true slope.
+  road::HillinessCounter exact;
+  for (std::size_t k = 1; k < s.size(); ++k) exact.step(s[k] - s[k - 1], (*truth)[k]);
   exact.finish();
   HillinessRow row;
   row.ride = name;
   row.distance_km = s.empty() ? 0.0 : s.back() / 1000.0;
   row.hp_true_m = exact.hp_m();
   row.hn_true_m = exact.hn_m();
-  row.hp_estimated_m = estimated.hp_m();
-  row.hn_estimated_m = estimated.hn_m();
+  row.hp_estimated_m = r.hilliness->hp_m;
+  row.hn_estimated_m = r.hilliness->hn_m;
   row.hp_error_pct = percent(row.hp_estimated_m, row.hp_true_m);
   row.hn_error_pct = percent(row.hn_estimated_m, row.hn_true_m);
   row.pass = std::abs(row.hp_error_pct) <= 100.0 * kHillinessTolerance &&

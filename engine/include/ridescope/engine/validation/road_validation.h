@@ -107,9 +107,9 @@ struct HillinessRow {
   bool pass = false;
 };
 
-// Analyses `ride` (with its truth channel true_slope) as `ridescope analyze` does and sums
-// eq. 3.9 with road::HillinessCounter over the analysis' slope_est and over true_slope on
-// the analysis' distance.
+// Analyses `ride` (with its truth channel true_slope) as `ridescope analyze` does and sets
+// the analysis' own h_p, h_n against eq. 3.9 summed over true_slope on the analysis'
+// distance.
 HillinessRow validateHilliness(const std::string& name, const Ride& ride, const VehicleParameters& vehicle,
                                const loads::LoadsConfig& tuning);
 
