@@ -23,7 +23,6 @@ using ridescope::test::writeFile;
 using RoadRun = ridescope::test::CommandRun;
 using ridescope::test::runRidescope;
 
-
 TEST(CliRoad, RoadgenProfileOfEveryClassIsClassifiedAsThatClass) {
   QTemporaryDir dir;
   const double gd_mean[] = {16e-6, 64e-6, 256e-6, 1024e-6, 4096e-6, 16384e-6, 65536e-6, 262144e-6};  // Table 3.1
