@@ -36,14 +36,22 @@ bool AnalyzeTask::run(QString& error) {
     options.vehicle = std::move(vehicle.vehicle);
     options.loads = vehicle.tuning;
     options.details = true;  // the views' slope band, mass pauses and force parts
-    const AnalysisResult result =
-        analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
+    AnalysisResult result = analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
     notes_ = result.notes;
     if (result.estimates.empty()) {
       error = notes_.empty() ? tr("nothing could be estimated") : QString::fromStdString(notes_.front());
       return false;
     }
     result_ = std::make_shared<const Ride>(withEstimates(*input_, result));
+    auto analysis = std::make_shared<RideAnalysis>();
+    // The ride carries the series and the estimates as channels; the summaries stay here.
+    result.series = {};
+    result.estimates = {};
+    result.details = {};
+    analysis->result = std::move(result);
+    analysis->vehicle = *options.vehicle;
+    analysis->config = options.loads;
+    analysis_ = std::move(analysis);
     return true;
   } catch (const AnalysisCanceled&) {
     return false;

@@ -5,6 +5,7 @@
 
 #include "app/task.h"
 #include "ridescope/engine/analysis.h"
+#include "widgets/ride_collection.h"
 
 #include <memory>
 
@@ -17,6 +18,8 @@ class AnalyzeTask : public Task {
   AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle, QObject* parent = nullptr);
 
   std::shared_ptr<const Ride> ride() const { return result_; }
+  // The summaries, vehicle and tuning of the analysis (series left out).
+  std::shared_ptr<const RideAnalysis> analysis() const { return analysis_; }
   const std::vector<std::string>& notes() const { return notes_; }
 
  protected:
@@ -26,6 +29,7 @@ class AnalyzeTask : public Task {
   std::shared_ptr<const Ride> input_;
   QString vehicle_;
   std::shared_ptr<const Ride> result_;
+  std::shared_ptr<const RideAnalysis> analysis_;
   std::vector<std::string> notes_;
 };
 

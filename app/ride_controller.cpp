@@ -15,12 +15,12 @@ RideController::RideController(RideCollection* rides, QObject* parent) : QObject
 
 void RideController::open(const QString& path) {
   auto* task = new LoadRideTask(path);
-  run(task, path, [task] { return task->ride(); });
+  run(task, path, [task] { return Output{task->ride(), nullptr}; });
 }
 
 void RideController::simulate(const sim::Scenario& scenario, const QString& scenario_dir) {
   auto* task = new SimulateTask(scenario, scenario_dir);
-  run(task, QString::fromStdString(scenario.name), [task] { return task->ride(); });
+  run(task, QString::fromStdString(scenario.name), [task] { return Output{task->ride(), nullptr}; });
 }
 
 void RideController::openSampleRide() {
@@ -36,7 +36,7 @@ void RideController::analyze(int id, const QString& vehicle) {
   const OpenRide* open = rides_->find(id);
   if (!open) return;
   auto* task = new AnalyzeTask(open->ride, open->name, vehicle);
-  run(task, tr("%1 (estimated)").arg(open->name), [task] { return task->ride(); });
+  run(task, tr("%1 (estimated)").arg(open->name), [task] { return Output{task->ride(), task->analysis()}; });
 }
 
 void RideController::cancelAll() {
@@ -45,7 +45,7 @@ void RideController::cancelAll() {
   }
 }
 
-void RideController::run(Task* task, const QString& path, std::function<std::shared_ptr<const Ride>()> take) {
+void RideController::run(Task* task, const QString& path, std::function<Output()> take) {
   tasks_.append(task);
   progress_.insert(task, 0.0);
   connect(task, &Task::progressChanged, this, [this, task](double f) {
@@ -57,7 +57,8 @@ void RideController::run(Task* task, const QString& path, std::function<std::sha
     progress_.remove(task);
     if (ok) {
       const bool file = QFileInfo::exists(path);
-      const int id = rides_->add(take(), file ? QFileInfo(path).fileName() : path);
+      Output out = take();
+      const int id = rides_->add(std::move(out.ride), file ? QFileInfo(path).fileName() : path, std::move(out.analysis));
       if (file) Settings::addRecentFile(QFileInfo(path).absoluteFilePath());
       Q_EMIT rideOpened(id, path);
     } else if (task->isCanceled()) {

@@ -46,8 +46,13 @@ class RideController : public QObject {
   void idle();  // no load running any more
 
  private:
-  // Runs `task`; `take` hands its ride over (nullptr: none) when it finishes well.
-  void run(Task* task, const QString& path, std::function<std::shared_ptr<const Ride>()> take);
+  // What a task hands over when it finishes well: the ride (nullptr: none) and, from the
+  // analysis, what it found.
+  struct Output {
+    std::shared_ptr<const Ride> ride;
+    std::shared_ptr<const RideAnalysis> analysis;
+  };
+  void run(Task* task, const QString& path, std::function<Output()> take);
   void updateProgress();
 
   RideCollection* rides_;

@@ -19,11 +19,13 @@ double OpenRide::distanceAt(double t_s) const {
   return distance_m[i - 1] + (distance_m[i] - distance_m[i - 1]) * (t_s - t0) / (t1 - t0);
 }
 
-int RideCollection::add(std::shared_ptr<const Ride> ride, const QString& name) {
+int RideCollection::add(std::shared_ptr<const Ride> ride, const QString& name,
+                        std::shared_ptr<const RideAnalysis> analysis) {
   OpenRide open;
   open.id = next_id_++;
   open.name = name;
   open.ride = std::move(ride);
+  open.analysis = std::move(analysis);
   if (const Channel* v = open.ride->find("v")) {
     open.distance_t_s.assign(v->time_s().begin(), v->time_s().end());
     open.distance_m = distanceTravelled_m(v->time_s(), v->values());

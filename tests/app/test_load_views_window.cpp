@@ -105,6 +105,18 @@ TEST(LoadViewsWindow, EstimatedRideFillsTheDockedViews) {
   options.vehicle = loadVehicle("reference");
   const AnalysisResult result = analyzeRide(*simulated->ride, options);
   ASSERT_TRUE(result.loads.has_value());
+  // The estimated ride carries what the analysis found beside the channels: the road
+  // views read the curves and roughness windows from it.
+  ASSERT_NE(estimated->analysis, nullptr);
+  EXPECT_EQ(simulated->analysis, nullptr);
+  const AnalysisResult& kept = estimated->analysis->result;
+  EXPECT_TRUE(kept.series.columns.empty());
+  EXPECT_TRUE(kept.details.empty());
+  ASSERT_TRUE(kept.curves.has_value() && result.curves.has_value());
+  EXPECT_EQ(kept.curves->events.size(), result.curves->events.size());
+  ASSERT_TRUE(kept.roughness.has_value() && result.roughness.has_value());
+  EXPECT_EQ(kept.roughness->windows.size(), result.roughness->windows.size());
+  EXPECT_DOUBLE_EQ(estimated->analysis->vehicle.wheelbase_m, options.vehicle->wheelbase_m);
   for (std::size_t c = 0; c < loads::kLoadComponents; ++c) {
     const auto component = static_cast<loads::LoadComponent>(c);
     const loads::FromToMatrix* shown = rainflow->matrix(RainflowView::Estimate, component);
