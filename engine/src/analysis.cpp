@@ -23,7 +23,8 @@ std::string joined(const std::vector<std::string>& names) {
 // yaw_rate and the vehicle. Each is online: step() feeds sample k to all of them.
 class RoadPass {
  public:
-  RoadPass(AnalysisResult& result, const AnalysisOptions& options, bool slope_available) : result_(result) {
+  RoadPass(AnalysisResult& result, const AnalysisOptions& options, bool slope_available)
+      : result_(result), details_(options.details) {
     const SampledRide& series = result.series;
     dt_ = 1.0 / series.rate_hz;
     v_ = series.column("v");
@@ -64,7 +65,14 @@ class RoadPass {
       hilliness_->step(std::isfinite(dx) ? dx : 0.0, slope_rad);
     }
     if (roughness_) {
-      if (auto w = roughness_->step({dt_, v, (*s_ft_)[k], (*s_rr_)[k], (*yaw_)[k]})) windows_.push_back(std::move(*w));
+      if (auto w = roughness_->step({dt_, v, (*s_ft_)[k], (*s_rr_)[k], (*yaw_)[k]})) {
+        windows_.push_back(std::move(*w));
+        if (details_) {  // copied out here: the estimator itself does not allocate
+          const auto n = roughness_->last_n_cpm();
+          const auto g = roughness_->last_gd_m3();
+          points_.push_back({{n.begin(), n.end()}, {g.begin(), g.end()}});
+        }
+      }
     }
   }
 
@@ -96,6 +104,7 @@ class RoadPass {
       }
       r.segments = road::mergeWindows(windows_);
       r.windows = std::move(windows_);
+      r.points = std::move(points_);
       result_.roughness = std::move(r);
       result_.estimates.push_back({"road_class", "", std::move(cls)});
     }
@@ -105,6 +114,7 @@ class RoadPass {
 
  private:
   AnalysisResult& result_;
+  bool details_ = false;
   double dt_ = 0.01;
   const std::vector<double>* v_ = nullptr;
   const std::vector<double>* roll_ = nullptr;
@@ -115,6 +125,7 @@ class RoadPass {
   std::optional<road::HillinessCounter> hilliness_;
   std::optional<road::RoughnessEstimator> roughness_;
   std::vector<road::RoughnessWindow> windows_;
+  std::vector<RoughnessSummary::WindowPoints> points_;  // with details, per window
 };
 
 // The onboard channels of kLoadsChannels the ride lacks.

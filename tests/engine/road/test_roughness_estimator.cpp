@@ -2,6 +2,7 @@
 // logic, and the class it gives for the linear model of eq. 3.15 ridden at constant speed
 // over a generated profile of a known class.
 
+#include "ridescope/engine/analysis.h"
 #include "ridescope/engine/model/linear_ride.h"
 #include "ridescope/engine/road/profile_generator.h"
 #include "ridescope/engine/road/roughness_estimator.h"
@@ -114,6 +115,62 @@ TEST(RoughnessEstimator, WindowsMergeIntoSegmentsOfOneClass) {
   EXPECT_DOUBLE_EQ(segments[0].t_end_s, 2.0);
   EXPECT_FALSE(segments[1].road_class.has_value());
   EXPECT_DOUBLE_EQ(segments[3].t_start_s, 5.0);  // not contiguous with the window before
+}
+
+// The analysis with details keeps every window's raw road PSD points, exactly those the
+// estimator computed for it (the PSD view draws them); without details it keeps none.
+TEST(RoughnessEstimator, AnalysisDetailsKeepEachWindowsPsdPoints) {
+  const VehicleParameters vehicle = testing::table32Vehicle();
+  model::LinearRide lin = rideClass(RoadClass::C, 12.0, 8.0, 3);
+  for (std::size_t k = 300; k < 400; ++k) lin.v_mps[k] = 2.0;  // window 3 too slow: unknown
+  Ride ride;
+  auto t = std::make_shared<SampleVector>(toSamples(lin.t_s));
+  auto add = [&](const char* name, const std::vector<double>& v) {
+    ride.addChannel(Channel(name, "", t, toSamples(v), ChannelGroup::Onboard, Interpolation::Linear));
+  };
+  add("v", lin.v_mps);
+  add("s_ft", lin.s_ft_m);
+  add("s_rr", lin.s_rr_m);
+  add("yaw_rate", std::vector<double>(lin.t_s.size(), 0.0));
+  AnalysisOptions options;
+  options.vehicle = vehicle;
+  const AnalysisResult plain = analyzeRide(ride, options);
+  ASSERT_TRUE(plain.roughness.has_value());
+  EXPECT_TRUE(plain.roughness->points.empty());
+  options.details = true;
+  const AnalysisResult r = analyzeRide(ride, options);
+  ASSERT_TRUE(r.roughness.has_value());
+  const RoughnessSummary& rough = *r.roughness;
+  ASSERT_EQ(rough.windows.size(), 8u);
+  ASSERT_EQ(rough.points.size(), rough.windows.size());
+
+  // The estimator run by hand over the analysis series, window by window.
+  const std::vector<double>& v = *r.series.column("v");
+  const std::vector<double>& s_ft = *r.series.column("s_ft");
+  const std::vector<double>& s_rr = *r.series.column("s_rr");
+  RoughnessEstimator estimator(vehicle, r.series.rate_hz, options.loads.roughness);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const auto w = estimator.step({1.0 / r.series.rate_hz, v[k], s_ft[k], s_rr[k], 0.0});
+    if (!w) continue;
+    ASSERT_LT(i, rough.points.size());
+    const auto n = estimator.last_n_cpm();
+    const auto g = estimator.last_gd_m3();
+    ASSERT_EQ(rough.points[i].n_cpm.size(), n.size()) << "window " << i;
+    ASSERT_EQ(rough.points[i].gd_m3.size(), g.size()) << "window " << i;
+    for (std::size_t j = 0; j < n.size(); ++j) {
+      EXPECT_EQ(rough.points[i].n_cpm[j], n[j]) << "window " << i << " point " << j;
+      EXPECT_EQ(rough.points[i].gd_m3[j], g[j]) << "window " << i << " point " << j;
+    }
+    EXPECT_EQ(rough.windows[i].road_class, w->road_class);
+    ++i;
+  }
+  EXPECT_EQ(i, rough.windows.size());
+  // Two wheels, the bins of 2 … 50 Hz of a 1 s window: 2 × 49 points; none where the
+  // window was switched off.
+  EXPECT_EQ(rough.points[0].n_cpm.size(), 2u * 49u);
+  EXPECT_FALSE(rough.windows[3].road_class.has_value());
+  EXPECT_TRUE(rough.points[3].n_cpm.empty());
 }
 
 }  // namespace

@@ -73,6 +73,15 @@ struct RoughnessSummary {
   std::array<double, road::kRoadClassCount + 1> distance_m{};
   std::vector<road::RoughnessWindow> windows;
   std::vector<road::RoughnessSegment> segments;
+  // With AnalysisOptions::details, one per window: the road PSD points (n in cycles/m, G_d
+  // in m³) the estimator smoothed into the window's octaves, front then rear, unsmoothed
+  // (RoughnessEstimator::last_n_cpm / last_gd_m3); empty where the on/off logic switched
+  // the window off. The PSD view draws them beneath the octave values (Figure 4.4).
+  struct WindowPoints {
+    std::vector<double> n_cpm;
+    std::vector<double> gd_m3;
+  };
+  std::vector<WindowPoints> points;
 };
 
 // An estimated series on the analysis time base (profile.md's series.csv columns).
