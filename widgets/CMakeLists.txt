@@ -14,6 +14,8 @@ add_library(ridescope_widgets
   load_view_support.cpp
   rainflow_view.cpp
   estimator_views.cpp
+  hilliness_view.cpp
+  bode_view.cpp
 )
 add_library(ridescope::widgets ALIAS ridescope_widgets)
 target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -16,33 +16,11 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 QCPAxisRect* addRect(QCustomPlot* plot, int row, const QString& y_label) {
-  auto* rect = new QCPAxisRect(plot);
-  plot->plotLayout()->addElement(row, 0, rect);
-  rect->axis(QCPAxis::atLeft)->setLabel(y_label);
-  rect->axis(QCPAxis::atLeft)->setNumberFormat(QStringLiteral("gb"));
-  rect->axis(QCPAxis::atBottom)->setNumberFormat(QStringLiteral("gb"));
-  rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(4);
-  rect->setRangeDrag(Qt::Horizontal);
-  rect->setRangeZoom(Qt::Horizontal);
-  auto* legend = new QCPLegend;
-  rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
-  legend->setLayer(QStringLiteral("legend"));
-  legend->setBrush(QColor(255, 255, 255, 210));
-  legend->setBorderPen(QPen(QColor(180, 180, 180)));
-  QFont f = plot->font();
-  f.setPointSizeF(f.pointSizeF() * 0.85);
-  legend->setFont(f);
-  legend->setRowSpacing(0);
-  return rect;
+  return loadview::addLegendRect(plot, row, y_label);
 }
 
 QCPGraph* addGraph(QCPAxisRect* rect, const QString& name, const QPen& pen) {
-  auto* g = new QCPGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-  g->setName(name);
-  g->setPen(pen);
-  auto* legend = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0));
-  if (legend) g->addToLegend(legend);
-  return g;
+  return loadview::addLegendGraph(rect, name, pen);
 }
 
 void removeFromLegend(QCPGraph* g) {
@@ -158,24 +136,28 @@ void EstimatorView::fitX() {
   rects_.front()->axis(QCPAxis::atBottom)->setRange(all);
 }
 
+QString EstimatorView::xAxisLabel() const {
+  return mode_ == XAxisMode::Distance ? tr("Distance [m]") : tr("Time [s]");
+}
+
 void EstimatorView::refresh() {
-  for (QCPAxisRect* rect : std::as_const(rects_)) {
-    rect->axis(QCPAxis::atBottom)->setLabel(mode_ == XAxisMode::Distance ? tr("Distance [m]") : tr("Time [s]"));
-  }
   rebuild();
+  for (QCPAxisRect* rect : std::as_const(rects_)) rect->axis(QCPAxis::atBottom)->setLabel(xAxisLabel());
   fitX();
   followRange();
   followCursor();
 }
 
 void EstimatorView::followCursor() {
-  cursor_x_ = plots_ ? plots_->cursorX() : kNaN;
+  cursor_x_ = plots_ ? fromPlotsX(plots_->cursorX()) : kNaN;
   for (QCPItemStraightLine* line : std::as_const(cursors_)) loadview::placeCursorLine(line, cursor_x_);
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void EstimatorView::followRange() {
-  const auto range = plots_ ? plots_->selection() : std::nullopt;
+  auto range = plots_ ? plots_->selection() : std::nullopt;
+  if (range) range = QPair<double, double>(fromPlotsX(range->first), fromPlotsX(range->second));
+  if (range && !(std::isfinite(range->first) && std::isfinite(range->second))) range.reset();
   for (QCPItemRect* band : std::as_const(bands_)) loadview::placeRangeBand(band, range);
   if (range && !rects_.isEmpty()) {
     const double lo = std::min(range->first, range->second), hi = std::max(range->first, range->second);

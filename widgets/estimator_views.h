@@ -49,6 +49,10 @@ class EstimatorView : public QWidget {
   const RideCollection* rides() const { return rides_; }
   void setPlaceholder(const QString& text);  // empty: the plot is shown
   void fitX();
+  // A view drawn over another x than the plots' (e.g. distance in km whatever the plots
+  // show) maps the plots' x (cursor, selected range) to its own, and names its x axis.
+  virtual double fromPlotsX(double plots_x) const { return plots_x; }
+  virtual QString xAxisLabel() const;
 
  private:
   void refresh();

@@ -124,6 +124,55 @@ QCPItemRect* makeRangeBand(QCustomPlot* plot, QCPAxisRect* rect, const QColor& f
   return band;
 }
 
+QCPAxisRect* addLegendRect(QCustomPlot* plot, int row, const QString& y_label) {
+  auto* rect = new QCPAxisRect(plot);
+  plot->plotLayout()->addElement(row, 0, rect);
+  rect->axis(QCPAxis::atLeft)->setLabel(y_label);
+  rect->axis(QCPAxis::atLeft)->setNumberFormat(QStringLiteral("gb"));
+  rect->axis(QCPAxis::atBottom)->setNumberFormat(QStringLiteral("gb"));
+  rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(4);
+  rect->setRangeDrag(Qt::Horizontal);
+  rect->setRangeZoom(Qt::Horizontal);
+  auto* legend = new QCPLegend;
+  rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setBrush(QColor(255, 255, 255, 210));
+  legend->setBorderPen(QPen(QColor(180, 180, 180)));
+  QFont f = plot->font();
+  f.setPointSizeF(f.pointSizeF() * 0.85);
+  legend->setFont(f);
+  legend->setRowSpacing(0);
+  return rect;
+}
+
+QCPLegend* legendOf(QCPAxisRect* rect) {
+  return rect->insetLayout()->elementCount() > 0 ? qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(0))
+                                                 : nullptr;
+}
+
+QCPLegend* legendAsRow(QCustomPlot* plot, QCPAxisRect* rect, int row, int columns) {
+  QCPLegend* legend = legendOf(rect);
+  if (!legend) return nullptr;
+  rect->insetLayout()->take(legend);
+  plot->plotLayout()->addElement(row, 0, legend);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  legend->setWrap(columns);
+  legend->setColumnSpacing(12);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setBrush(Qt::NoBrush);
+  legend->setMargins(QMargins(4, 2, 4, 0));
+  plot->plotLayout()->setRowStretchFactor(row, 0.001);
+  return legend;
+}
+
+QCPGraph* addLegendGraph(QCPAxisRect* rect, const QString& name, const QPen& pen) {
+  auto* g = new QCPGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+  g->setName(name);
+  g->setPen(pen);
+  if (QCPLegend* legend = legendOf(rect)) g->addToLegend(legend);
+  return g;
+}
+
 void placeCursorLine(QCPItemStraightLine* line, double x) {
   line->setVisible(std::isfinite(x));
   if (!std::isfinite(x)) return;

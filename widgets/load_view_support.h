@@ -45,6 +45,14 @@ QCPItemStraightLine* makeCursorLine(QCustomPlot* plot, QCPAxisRect* rect);
 QCPItemRect* makeRangeBand(QCustomPlot* plot, QCPAxisRect* rect, const QColor& fill);
 void placeCursorLine(QCPItemStraightLine* line, double x);
 void placeRangeBand(QCPItemRect* band, const std::optional<QPair<double, double>>& range);
+// An axis rect in row `row` of the plot's layout with its own legend in its top right
+// corner (x dragged and zoomed only), and a graph on it listed in that legend.
+QCPAxisRect* addLegendRect(QCustomPlot* plot, int row, const QString& y_label);
+QCPGraph* addLegendGraph(QCPAxisRect* rect, const QString& name, const QPen& pen);
+QCPLegend* legendOf(QCPAxisRect* rect);
+// Moves the rect's legend out of it into row `row` of the plot's layout (above the rect),
+// its items side by side, `columns` to a line: a legend that never covers a curve.
+QCPLegend* legendAsRow(QCustomPlot* plot, QCPAxisRect* rect, int row, int columns);
 
 }  // namespace loadview
 }  // namespace ridescope

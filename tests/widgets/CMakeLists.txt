@@ -8,3 +8,7 @@ ridescope_gtest(test_widgets GUI
     test_scenario_editor.cpp
     test_load_views.cpp
   LIBS ridescope::widgets Qt6::Test)
+# The hilliness and Bode views against closed-form grades and quarter-car frequencies.
+ridescope_gtest(test_hilliness_bode_views GUI
+  SOURCES test_hilliness_bode_views.cpp
+  LIBS ridescope::widgets Qt6::Test)
