@@ -14,6 +14,7 @@ add_library(ridescope_widgets
   load_view_support.cpp
   rainflow_view.cpp
   estimator_views.cpp
+  curve_map_view.cpp
   hilliness_view.cpp
   bode_view.cpp
 )
@@ -22,5 +23,10 @@ target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(ridescope_widgets PUBLIC ridescope::engine ridescope::importers Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                                QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(ridescope_widgets PROPERTIES AUTOMOC ON)
+# GeographicLib 2.1 ships a find module, no imported target (as in importers/).
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+target_include_directories(ridescope_widgets SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(ridescope_widgets PRIVATE ${GeographicLib_LIBRARIES})
 ridescope_warnings(ridescope_widgets)
 ridescope_qt_definitions(ridescope_widgets)

@@ -8,6 +8,10 @@ ridescope_gtest(test_widgets GUI
     test_scenario_editor.cpp
     test_load_views.cpp
   LIBS ridescope::widgets Qt6::Test)
+# The curve map on a simulated ride of known geometry (simulator and analysis in the test).
+ridescope_gtest(test_curve_map_view GUI
+  SOURCES test_curve_map_view.cpp
+  LIBS ridescope::widgets Qt6::Test)
 # The hilliness and Bode views against closed-form grades and quarter-car frequencies.
 ridescope_gtest(test_hilliness_bode_views GUI
   SOURCES test_hilliness_bode_views.cpp
