@@ -13,6 +13,8 @@
 #include "widgets/plot_layout.h"
 #include "widgets/rainflow_view.h"
 #include "widgets/range_stats_panel.h"
+#include "widgets/road_class_strip.h"
+#include "widgets/road_psd_view.h"
 #include "widgets/ride_collection.h"
 #include "widgets/scenario_editor.h"
 
@@ -31,6 +33,7 @@
 #include <QProgressBar>
 #include <QStatusBar>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 namespace ridescope {
 
@@ -41,7 +44,15 @@ MainWindow::MainWindow(QWidget* parent)
       plots_(new PlotArea(rides_, this)) {
   setObjectName(QStringLiteral("MainWindow"));
   setWindowTitle(tr("ridescope"));
-  setCentralWidget(plots_);
+  // The plots with the road-class strip of the estimated ride under them (section 3.5.4).
+  road_strip_ = new RoadClassStrip(plots_, rides_, this);
+  auto* central = new QWidget(this);
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  column->addWidget(plots_, 1);
+  column->addWidget(road_strip_);
+  setCentralWidget(central);
   setAcceptDrops(true);
   createDocks();
   createActions();
@@ -79,6 +90,14 @@ void MainWindow::createDocks() {
   rainflow_dock->setObjectName(QStringLiteral("RainflowDock"));
   rainflow_dock->setWidget(rainflow_);
   addDockWidget(Qt::RightDockWidgetArea, rainflow_dock);
+  // The road PSD and ISO 8608 classes of sections 3.5.4 and 4.4, tabbed with the rainflow view.
+  road_psd_ = new RoadPsdView(plots_, rides_, this);
+  auto* road_psd_dock = new QDockWidget(tr("Road PSD and ISO class"), this);
+  road_psd_dock->setObjectName(QStringLiteral("RoadPsdDock"));
+  road_psd_dock->setWidget(road_psd_);
+  addDockWidget(Qt::RightDockWidgetArea, road_psd_dock);
+  tabifyDockWidget(rainflow_dock, road_psd_dock);
+  rainflow_dock->raise();
   slope_ = new SlopeView(plots_, rides_, this);
   auto* slope_dock = new QDockWidget(tr("Slope and elevation"), this);
   slope_dock->setObjectName(QStringLiteral("SlopeDock"));
@@ -215,6 +234,8 @@ void MainWindow::onRideOpened(int id) {
     rainflow_->setRide(id);
     slope_->setRide(id);
     mass_->setRide(id);
+    road_psd_->setRide(id);
+    road_strip_->setRide(id);
   }
   setWindowTitle(tr("%1 — ridescope").arg(ride->name));
   rebuildRecentMenu();

@@ -19,6 +19,8 @@ class RainflowView;
 class RangeStatsPanel;
 class RideCollection;
 class RideController;
+class RoadClassStrip;
+class RoadPsdView;
 class SlopeView;
 
 class MainWindow : public QMainWindow {
@@ -38,6 +40,10 @@ class MainWindow : public QMainWindow {
   RainflowView* rainflowView() const { return rainflow_; }
   SlopeView* slopeView() const { return slope_; }
   MassView* massView() const { return mass_; }
+  // The road PSD and ISO 8608 class of the window under the cursor with the distance per
+  // class (a dock tabbed with the rainflow view), and the road-class strip under the plots.
+  RoadPsdView* roadPsdView() const { return road_psd_; }
+  RoadClassStrip* roadClassStrip() const { return road_strip_; }
 
   bool saveLayout(const QString& path, QString* error = nullptr) const;
   bool loadLayout(const QString& path, QString* error = nullptr);
@@ -69,6 +75,8 @@ class MainWindow : public QMainWindow {
   RainflowView* rainflow_ = nullptr;
   SlopeView* slope_ = nullptr;
   MassView* mass_ = nullptr;
+  RoadPsdView* road_psd_ = nullptr;
+  RoadClassStrip* road_strip_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

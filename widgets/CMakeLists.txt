@@ -14,6 +14,9 @@ add_library(ridescope_widgets
   load_view_support.cpp
   rainflow_view.cpp
   estimator_views.cpp
+  road_windows.cpp
+  road_psd_view.cpp
+  road_class_strip.cpp
   curve_map_view.cpp
   hilliness_view.cpp
   bode_view.cpp

@@ -16,3 +16,7 @@ ridescope_gtest(test_curve_map_view GUI
 ridescope_gtest(test_hilliness_bode_views GUI
   SOURCES test_hilliness_bode_views.cpp
   LIBS ridescope::widgets Qt6::Test)
+# The road PSD view and the road-class strip on an analysed ride of known ISO 8608 classes.
+ridescope_gtest(test_road_views GUI
+  SOURCES test_road_views.cpp
+  LIBS ridescope::widgets Qt6::Test)
