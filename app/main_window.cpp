@@ -7,9 +7,11 @@
 #include "importers/ride_loader.h"
 #include "importers/scenario_file.h"
 #include "importers/vehicle_file.h"
+#include "widgets/bode_view.h"
 #include "widgets/channel_browser.h"
 #include "widgets/plot_area.h"
 #include "widgets/estimator_views.h"
+#include "widgets/hilliness_view.h"
 #include "widgets/plot_layout.h"
 #include "widgets/rainflow_view.h"
 #include "widgets/range_stats_panel.h"
@@ -110,6 +112,23 @@ void MainWindow::createDocks() {
   mass_dock->setWidget(mass_);
   addDockWidget(Qt::BottomDockWidgetArea, mass_dock);
   splitDockWidget(slope_dock, mass_dock, Qt::Horizontal);
+  // Hilliness over distance (section 3.4), tabbed with the slope view (its tab in front).
+  hilliness_ = new HillinessView(plots_, rides_, this);
+  auto* hilliness_dock = new QDockWidget(tr("Hilliness"), this);
+  hilliness_dock->setObjectName(QStringLiteral("HillinessDock"));
+  hilliness_dock->setWidget(hilliness_);
+  addDockWidget(Qt::BottomDockWidgetArea, hilliness_dock);
+  tabifyDockWidget(slope_dock, hilliness_dock);
+  slope_dock->raise();
+  // The vehicle model's transfer functions (section 3.5.3), tabbed with the rainflow view:
+  // the Bode plot's mode labels need the height of the right-hand area.
+  bode_ = new BodeView(plots_, rides_, this);
+  auto* bode_dock = new QDockWidget(tr("Transfer functions"), this);
+  bode_dock->setObjectName(QStringLiteral("BodeDock"));
+  bode_dock->setWidget(bode_);
+  addDockWidget(Qt::RightDockWidgetArea, bode_dock);
+  tabifyDockWidget(rainflow_dock, bode_dock);
+  rainflow_dock->raise();
   resizeDocks({rainflow_dock}, {620}, Qt::Horizontal);
   resizeDocks({stats_dock, slope_dock, mass_dock}, {440, 480, 480}, Qt::Horizontal);
   resizeDocks({stats_dock}, {280}, Qt::Vertical);
@@ -236,6 +255,8 @@ void MainWindow::onRideOpened(int id) {
     mass_->setRide(id);
     road_psd_->setRide(id);
     road_strip_->setRide(id);
+    hilliness_->setRide(id);
+    bode_->setRide(id);
   }
   setWindowTitle(tr("%1 — ridescope").arg(ride->name));
   rebuildRecentMenu();

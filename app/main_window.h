@@ -12,7 +12,9 @@ class QToolButton;
 
 namespace ridescope {
 
+class BodeView;
 class ChannelBrowser;
+class HillinessView;
 class MassView;
 class PlotArea;
 class RainflowView;
@@ -44,6 +46,10 @@ class MainWindow : public QMainWindow {
   // class (a dock tabbed with the rainflow view), and the road-class strip under the plots.
   RoadPsdView* roadPsdView() const { return road_psd_; }
   RoadClassStrip* roadClassStrip() const { return road_strip_; }
+  // The road views of chapter 3: hilliness over distance (Figure 3.12) and the vehicle
+  // model's transfer functions (Figure 3.6), tabbed with the slope and the rainflow view.
+  HillinessView* hillinessView() const { return hilliness_; }
+  BodeView* bodeView() const { return bode_; }
 
   bool saveLayout(const QString& path, QString* error = nullptr) const;
   bool loadLayout(const QString& path, QString* error = nullptr);
@@ -77,6 +83,8 @@ class MainWindow : public QMainWindow {
   MassView* mass_ = nullptr;
   RoadPsdView* road_psd_ = nullptr;
   RoadClassStrip* road_strip_ = nullptr;
+  HillinessView* hilliness_ = nullptr;
+  BodeView* bode_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

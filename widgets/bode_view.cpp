@@ -157,7 +157,7 @@ BodeView::BodeView(const PlotArea* plots, const RideCollection* rides, QWidget* 
   }
   // The body's phase (it carries both wheels' inputs) only clutters the wheels' phases.
   phase_[SprungMass]->setVisible(false);
-  loadview::legendAsRow(plot_, magnitude_rect_, 0, 3);
+  loadview::legendInLayout(plot_, magnitude_rect_, 0, 0, 3);
   for (int i = 0; i < model::Dof::N; ++i) {
     for (QCPAxisRect* r : {magnitude_rect_, phase_rect_}) {
       QCPItemStraightLine* line = loadview::makeCursorLine(plot_, r);
@@ -239,21 +239,22 @@ void BodeView::reloadVehicle() {
       // the tuning names another.
       const double m = analysis->config.roughness.model_sprung_mass_kg;
       sprung_mass_kg_ = m > 0.0 ? m : vehicle_.sprung_mass_kg;
-      source = tr("as in the analysis of %1").arg(open->name);
+      source = tr("The vehicle %1 was analysed with").arg(open->name);
     } else {
       vehicle_ = ridescope::loadVehicle("reference");
       sprung_mass_kg_ = vehicle_.sprung_mass_kg;
-      source = tr("the reference vehicle");
+      source = tr("The reference vehicle: no analysed ride is shown");
     }
     model_.emplace(vehicle_, sprung_mass_kg_);
   } catch (const std::exception& e) {  // ImportError: no preset, a bad file
     placeholder_->setText(tr("No vehicle to draw the transfer functions of: %1").arg(QString::fromStdString(e.what())));
     return;
   }
-  caption_base_ = tr("%1 (%2): sprung mass %3 kg, wheelbase p = %4 m")
-                      .arg(QString::fromStdString(vehicle_.name), source)
+  caption_base_ = tr("%1: sprung mass %2 kg, wheelbase p = %3 m")
+                      .arg(QString::fromStdString(vehicle_.name))
                       .arg(sprung_mass_kg_, 0, 'f', 0)
                       .arg(vehicle_.wheelbase_m, 0, 'f', 3);
+  caption_->setToolTip(source);
 }
 
 void BodeView::followCursor() {
@@ -348,7 +349,7 @@ void BodeView::redraw() {
       if (f >= f_min_hz_ * (1.0 - 1e-9) && f <= f_max_hz_ * (1.0 + 1e-9)) frequency_ticks_->addTick(f, QLocale().toString(f, 'g', 3));
     }
   }
-  caption_->setText(caption_base_ + tr(", rear wheel delay τ = p / v = %1 s").arg(vehicle_.wheelbase_m / v, 0, 'f', 3));
+  caption_->setText(caption_base_ + tr(", rear delay τ = p / v = %1 s").arg(vehicle_.wheelbase_m / v, 0, 'f', 3));
   if (hi > 0.0) {
     lo = std::max(lo, hi * 1e-4);
     // Room above the curves for the legend and the mode labels.

@@ -142,7 +142,11 @@ QString EstimatorView::xAxisLabel() const {
 
 void EstimatorView::refresh() {
   rebuild();
-  for (QCPAxisRect* rect : std::as_const(rects_)) rect->axis(QCPAxis::atBottom)->setLabel(xAxisLabel());
+  // A rect whose x tick labels are hidden shares the x of the one below: no label either.
+  for (QCPAxisRect* rect : std::as_const(rects_)) {
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    x->setLabel(x->tickLabels() ? xAxisLabel() : QString());
+  }
   fitX();
   followRange();
   followCursor();

@@ -121,15 +121,17 @@ HillinessView::HillinessView(const PlotArea* plots, const RideCollection* rides,
   setObjectName(QStringLiteral("HillinessView"));
   QCustomPlot* p = customPlot();
   p->setMinimumHeight(220);
-  // One legend above both rects: the bars take the colours of the curves.
-  elevation_rect_ = loadview::addLegendRect(p, 1, tr("Elevation [m]"));
-  bars_rect_ = loadview::addLegendRect(p, 2, tr("H per km [m]"));
+  // One legend beside both rects: the bars take the colours of the curves.
+  elevation_rect_ = loadview::addLegendRect(p, 0, tr("Elevation [m]"));
+  bars_rect_ = loadview::addLegendRect(p, 1, tr("H per km [m]"));
   auto* margins = new QCPMarginGroup(p);
   for (QCPAxisRect* r : {elevation_rect_, bars_rect_}) r->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-  p->plotLayout()->setRowStretchFactor(1, 1.3);
+  p->plotLayout()->setRowStretchFactor(0, 1.3);
+  elevation_rect_->axis(QCPAxis::atBottom)->setTickLabels(false);  // the bars' x below
+  bars_rect_->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
   hp_ = loadview::addLegendGraph(elevation_rect_, tr("uphill hₚ, Hₚ"), QPen(kUphill, 1.8));
   hn_ = loadview::addLegendGraph(elevation_rect_, tr("downhill hₙ, Hₙ"), QPen(kDownhill, 1.8));
-  elevation_ = loadview::addLegendGraph(elevation_rect_, tr("profile Δh = hₚ + hₙ"), QPen(QColor(90, 90, 90), 1.5));
+  elevation_ = loadview::addLegendGraph(elevation_rect_, tr("Δh = hₚ + hₙ"), QPen(QColor(90, 90, 90), 1.5));
   altitude_ = loadview::addLegendGraph(elevation_rect_, tr("GPS altitude"), QPen(QColor(255, 127, 14), 1.2));
   // The truth is listed once: its lines and bars are all dashed.
   true_elevation_ = loadview::addLegendGraph(elevation_rect_, tr("from true slope"), QPen(kTruth, 1.2, Qt::DashLine));
@@ -137,7 +139,8 @@ HillinessView::HillinessView(const PlotArea* plots, const RideCollection* rides,
   true_hn_ = loadview::addLegendGraph(elevation_rect_, QString(), QPen(kTruth, 1.2, Qt::DashLine));
   legend_ = loadview::legendOf(elevation_rect_);
   for (QCPGraph* g : {true_hp_, true_hn_}) g->removeFromLegend(legend_);
-  loadview::legendAsRow(p, elevation_rect_, 0, 3);
+  loadview::legendInLayout(p, elevation_rect_, 0, 1, 0);
+  legend_->setRowSpacing(0);
   if (QCPLegend* unused = loadview::legendOf(bars_rect_)) unused->setVisible(false);
   hp_bars_ = addBars(bars_rect_, QPen(kUphill.darker(120)), QColor(kUphill.red(), kUphill.green(), kUphill.blue(), 170));
   hn_bars_ = addBars(bars_rect_, QPen(kDownhill.darker(120)),

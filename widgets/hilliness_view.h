@@ -5,7 +5,7 @@
 //    the GPS altitude (also relative to its start) and, for a simulated ride, the same
 //    counts of the true slope;
 //  * below, H_p and H_n of every l = 1 km (eq. 3.10) as bars, the truth's as outlines.
-// One legend above both: the bars take the colours of the curves.
+// One legend beside both: the bars take the colours of the curves.
 // The counts are the engine's own online counter (road/hilliness.h) fed the estimated slope
 // slope_est over the analysis' distance steps, so the last values are the analysis'
 // AnalysisResult::hilliness. The view is drawn over distance in km whatever the plots show;

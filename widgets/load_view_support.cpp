@@ -150,18 +150,23 @@ QCPLegend* legendOf(QCPAxisRect* rect) {
                                                  : nullptr;
 }
 
-QCPLegend* legendAsRow(QCustomPlot* plot, QCPAxisRect* rect, int row, int columns) {
+QCPLegend* legendInLayout(QCustomPlot* plot, QCPAxisRect* rect, int row, int column, int columns) {
   QCPLegend* legend = legendOf(rect);
   if (!legend) return nullptr;
   rect->insetLayout()->take(legend);
-  plot->plotLayout()->addElement(row, 0, legend);
-  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot->plotLayout()->addElement(row, column, legend);
   legend->setWrap(columns);
+  legend->setFillOrder(columns > 0 ? QCPLayoutGrid::foColumnsFirst : QCPLayoutGrid::foRowsFirst, true);
   legend->setColumnSpacing(12);
   legend->setBorderPen(Qt::NoPen);
   legend->setBrush(Qt::NoBrush);
   legend->setMargins(QMargins(4, 2, 4, 0));
-  plot->plotLayout()->setRowStretchFactor(row, 0.001);
+  if (columns > 0) {
+    plot->plotLayout()->setRowStretchFactor(row, 0.001);
+  } else {
+    plot->plotLayout()->setColumnStretchFactor(column, 0.001);
+    legend->setLayer(QStringLiteral("legend"));
+  }
   return legend;
 }
 

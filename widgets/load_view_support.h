@@ -50,9 +50,10 @@ void placeRangeBand(QCPItemRect* band, const std::optional<QPair<double, double>
 QCPAxisRect* addLegendRect(QCustomPlot* plot, int row, const QString& y_label);
 QCPGraph* addLegendGraph(QCPAxisRect* rect, const QString& name, const QPen& pen);
 QCPLegend* legendOf(QCPAxisRect* rect);
-// Moves the rect's legend out of it into row `row` of the plot's layout (above the rect),
-// its items side by side, `columns` to a line: a legend that never covers a curve.
-QCPLegend* legendAsRow(QCustomPlot* plot, QCPAxisRect* rect, int row, int columns);
+// Moves the rect's legend out of it into cell (row, column) of the plot's layout (above or
+// beside the rect): a legend that never covers a curve. `columns` items to a line, or one
+// item a line for 0. The cell takes no more room than the legend needs.
+QCPLegend* legendInLayout(QCustomPlot* plot, QCPAxisRect* rect, int row, int column, int columns);
 
 }  // namespace loadview
 }  // namespace ridescope

@@ -9,5 +9,8 @@ target_compile_definitions(test_main_window PRIVATE RIDESCOPE_LUPDATE="$<TARGET_
 qt_add_resources(test_main_window "test_translations" PREFIX "/i18n" BASE ${PROJECT_BINARY_DIR}/app
   FILES ${RIDESCOPE_QM_FILES})
 
+# The hilliness and transfer function docks after estimating the simulated sample ride.
+ridescope_gtest(test_road_docks_window GUI SOURCES test_road_docks_window.cpp LIBS ridescope::app Qt6::Test)
+
 # The road PSD dock and the road-class strip after estimating the simulated sample ride.
 ridescope_gtest(test_road_psd_window GUI SOURCES test_road_psd_window.cpp LIBS ridescope::app Qt6::Test)

@@ -240,7 +240,7 @@ TEST(HillinessView, FollowsThePlotsInKilometres) {
   HillinessView view(&plots, &rides);
   view.resize(700, 420);
   view.setRide(id);
-  EXPECT_EQ(view.customPlot()->axisRect(0)->axis(QCPAxis::atBottom)->label(), QStringLiteral("Distance [km]"));
+  EXPECT_EQ(view.barsRect()->axis(QCPAxis::atBottom)->label(), QStringLiteral("Distance [km]"));
 
   // Time on the plots: 150 s at 10 m/s is 1.5 km.
   plots.setXAxisMode(XAxisMode::Time);
@@ -264,7 +264,7 @@ TEST(HillinessView, FollowsThePlotsInKilometres) {
   plots.setXAxisMode(XAxisMode::Distance);
   plots.setCursorX(2450.0);
   EXPECT_NEAR(view.cursorX(), 2.45, 1e-6);
-  EXPECT_EQ(view.customPlot()->axisRect(0)->axis(QCPAxis::atBottom)->label(), QStringLiteral("Distance [km]"));
+  EXPECT_EQ(view.barsRect()->axis(QCPAxis::atBottom)->label(), QStringLiteral("Distance [km]"));
   // The whole ride is in view again.
   const QCPRange all = view.elevationRect()->axis(QCPAxis::atBottom)->range();
   EXPECT_LE(all.lower, 0.0 + 1e-9);
