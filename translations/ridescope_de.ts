@@ -102,6 +102,182 @@
     </message>
 </context>
 <context>
+    <name>ridescope::CurveMapView</name>
+    <message>
+        <source>GPS track</source>
+        <translation>GPS-Spur</translation>
+    </message>
+    <message>
+        <source>%1 km</source>
+        <translation>%1 km</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <comment>north</comment>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation>Einfärben nach:</translation>
+    </message>
+    <message>
+        <source>East [m]</source>
+        <translation>Ost [m]</translation>
+    </message>
+    <message>
+        <source>North [m]</source>
+        <translation>Nord [m]</translation>
+    </message>
+    <message>
+        <source>Curve detection</source>
+        <translation>Kurvenerkennung</translation>
+    </message>
+    <message>
+        <source>Classification result (r̄_c, γ̄)</source>
+        <translation>Klassifikationsergebnis (r̄_c, γ̄)</translation>
+    </message>
+    <message>
+        <source>Circle fitted to the GPS track</source>
+        <translation>An die GPS-Spur angepasster Kreis</translation>
+    </message>
+    <message>
+        <source>Cursor</source>
+        <translation>Cursor</translation>
+    </message>
+    <message>
+        <source>No.</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation>Beginn [s]</translation>
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation>Ende [s]</translation>
+    </message>
+    <message>
+        <source>v̄ [km/h]</source>
+        <translation>v̄ [km/h]</translation>
+    </message>
+    <message>
+        <source>φ̄ [°]</source>
+        <translation>φ̄ [°]</translation>
+    </message>
+    <message>
+        <source>r̄_c [m]</source>
+        <translation>r̄_c [m]</translation>
+    </message>
+    <message>
+        <source>γ̄ [°]</source>
+        <translation>γ̄ [°]</translation>
+    </message>
+    <message>
+        <source>c [rad]</source>
+        <translation>c [rad]</translation>
+    </message>
+    <message>
+        <source>Mean roll angle and the side the curve turns to</source>
+        <translation>Mittlerer Rollwinkel und die Seite, zu der die Kurve dreht</translation>
+    </message>
+    <message>
+        <source>Curviness c = ∫ κ dx over the curve (eq. 3.5)</source>
+        <translation>Kurvigkeit c = ∫ κ dx über die Kurve (Gl. 3.5)</translation>
+    </message>
+    <message>
+        <source>Open a ride to see its GPS track.</source>
+        <translation>Öffnen Sie eine Fahrt, um ihre GPS-Spur zu sehen.</translation>
+    </message>
+    <message>
+        <source>This ride has no GPS track (lat, lon)</source>
+        <translation>Diese Fahrt hat keine GPS-Spur (lat, lon)</translation>
+    </message>
+    <message>
+        <source>Curvature 1/r̄_c of the curves</source>
+        <translation>Krümmung 1/r̄_c der Kurven</translation>
+    </message>
+    <message>
+        <source>Curviness c of the curves</source>
+        <translation>Kurvigkeit c der Kurven</translation>
+    </message>
+    <message>
+        <source>Road curviness C per km</source>
+        <translation>Straßenkurvigkeit C je km</translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class</source>
+        <translation>Straßenklasse nach ISO 8608</translation>
+    </message>
+    <message>
+        <source>Slope (estimated)</source>
+        <translation>Steigung (geschätzt)</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of the ride (Ride menu) to detect its curves.</source>
+        <translation>Schätzen Sie die Kundenlasten der Fahrt (Menü Fahrt), um ihre Kurven zu erkennen.</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <source>%1 m … %2 m of the ride</source>
+        <translation>%1 m … %2 m der Fahrt</translation>
+    </message>
+    <message>
+        <source>Curvature 1/r̄_c [1/km]</source>
+        <translation>Krümmung 1/r̄_c [1/km]</translation>
+    </message>
+    <message>
+        <source>Curviness c [rad]</source>
+        <translation>Kurvigkeit c [rad]</translation>
+    </message>
+    <message>
+        <source>%1: C = %2</source>
+        <translation>%1: C = %2</translation>
+    </message>
+    <message>
+        <source>Road curviness C per %1 km [rad]</source>
+        <translation>Straßenkurvigkeit C je %1 km [rad]</translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class (grey: unknown)</source>
+        <translation>Straßenklasse nach ISO 8608 (grau: unbekannt)</translation>
+    </message>
+    <message>
+        <source>Slope [%]</source>
+        <translation>Steigung [%]</translation>
+    </message>
+    <message>
+        <source>Speed [km/h]</source>
+        <translation>Geschwindigkeit [km/h]</translation>
+    </message>
+    <message>
+        <source>Curve %1 (%2)
+r̄_c = %3 m   γ̄ = %4°   c = %5 rad</source>
+        <translation>Kurve %1 (%2)
+r̄_c = %3 m   γ̄ = %4°   c = %5 rad</translation>
+    </message>
+    <message>
+        <source>
+Circle fitted to the GPS track: r = %1 m</source>
+        <translation>
+An die GPS-Spur angepasster Kreis: r = %1 m</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::EstimatorView</name>
     <message>
         <source>Distance [m]</source>
@@ -306,6 +482,10 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>Rainflow</source>
         <translation>Rainflow</translation>
+    </message>
+    <message>
+        <source>Curve map</source>
+        <translation>Kurvenkarte</translation>
     </message>
     <message>
         <source>Slope and elevation</source>

@@ -102,6 +102,180 @@
     </message>
 </context>
 <context>
+    <name>ridescope::CurveMapView</name>
+    <message>
+        <source>GPS track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 km</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <comment>north</comment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>East [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>North [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve detection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classification result (r̄_c, γ̄)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Circle fitted to the GPS track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v̄ [km/h]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ̄ [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r̄_c [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>γ̄ [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean roll angle and the side the curve turns to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curviness c = ∫ κ dx over the curve (eq. 3.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a ride to see its GPS track.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This ride has no GPS track (lat, lon)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature 1/r̄_c of the curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curviness c of the curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road curviness C per km</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slope (estimated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of the ride (Ride menu) to detect its curves.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m … %2 m of the ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature 1/r̄_c [1/km]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curviness c [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: C = %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road curviness C per %1 km [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class (grey: unknown)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Slope [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed [km/h]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve %1 (%2)
+r̄_c = %3 m   γ̄ = %4°   c = %5 rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+Circle fitted to the GPS track: r = %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::EstimatorView</name>
     <message>
         <source>Distance [m]</source>
@@ -304,6 +478,10 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>Rainflow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve map</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
