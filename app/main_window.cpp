@@ -9,6 +9,7 @@
 #include "importers/vehicle_file.h"
 #include "widgets/bode_view.h"
 #include "widgets/channel_browser.h"
+#include "widgets/curve_map_view.h"
 #include "widgets/plot_area.h"
 #include "widgets/estimator_views.h"
 #include "widgets/hilliness_view.h"
@@ -99,6 +100,14 @@ void MainWindow::createDocks() {
   road_psd_dock->setWidget(road_psd_);
   addDockWidget(Qt::RightDockWidgetArea, road_psd_dock);
   tabifyDockWidget(rainflow_dock, road_psd_dock);
+  rainflow_dock->raise();
+  // The curve map of section 3.3, tabbed with the rainflow view.
+  curve_map_ = new CurveMapView(plots_, rides_, this);
+  auto* curve_map_dock = new QDockWidget(tr("Curve map"), this);
+  curve_map_dock->setObjectName(QStringLiteral("CurveMapDock"));
+  curve_map_dock->setWidget(curve_map_);
+  addDockWidget(Qt::RightDockWidgetArea, curve_map_dock);
+  tabifyDockWidget(rainflow_dock, curve_map_dock);
   rainflow_dock->raise();
   slope_ = new SlopeView(plots_, rides_, this);
   auto* slope_dock = new QDockWidget(tr("Slope and elevation"), this);
@@ -249,6 +258,7 @@ void MainWindow::onRideOpened(int id) {
     plots_->applyLayout(defaultLayout(*ride->ride), id);
     plots_->fitAll();
   }
+  curve_map_->setRide(id);  // the track of every ride, its curves once estimated
   if (ride->ride->has("slope_est")) {  // the analysis finished: the load views show it
     rainflow_->setRide(id);
     slope_->setRide(id);

@@ -14,6 +14,7 @@ namespace ridescope {
 
 class BodeView;
 class ChannelBrowser;
+class CurveMapView;
 class HillinessView;
 class MassView;
 class PlotArea;
@@ -46,6 +47,9 @@ class MainWindow : public QMainWindow {
   // class (a dock tabbed with the rainflow view), and the road-class strip under the plots.
   RoadPsdView* roadPsdView() const { return road_psd_; }
   RoadClassStrip* roadClassStrip() const { return road_strip_; }
+  // The curve map of section 3.3 (Figures 3.10, 3.11), tabbed with the rainflow view: the
+  // track of the ride last opened, its curves once it is estimated.
+  CurveMapView* curveMapView() const { return curve_map_; }
   // The road views of chapter 3: hilliness over distance (Figure 3.12) and the vehicle
   // model's transfer functions (Figure 3.6), tabbed with the slope and the rainflow view.
   HillinessView* hillinessView() const { return hilliness_; }
@@ -83,6 +87,7 @@ class MainWindow : public QMainWindow {
   MassView* mass_ = nullptr;
   RoadPsdView* road_psd_ = nullptr;
   RoadClassStrip* road_strip_ = nullptr;
+  CurveMapView* curve_map_ = nullptr;
   HillinessView* hilliness_ = nullptr;
   BodeView* bode_ = nullptr;
   QMenu* recent_menu_ = nullptr;
