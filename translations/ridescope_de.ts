@@ -45,6 +45,41 @@
     </message>
 </context>
 <context>
+    <name>RoadWindows</name>
+    <message>
+        <source>a signal is missing</source>
+        <translation>ein Signal fehlt</translation>
+    </message>
+    <message>
+        <source>speed below %1 m/s</source>
+        <translation>Geschwindigkeit unter %1 m/s</translation>
+    </message>
+    <message>
+        <source>cornering: yaw rate above %1 rad/s</source>
+        <translation>Kurvenfahrt: Gierrate über %1 rad/s</translation>
+    </message>
+    <message>
+        <source>accelerating or braking harder than %1 m/s²</source>
+        <translation>Beschleunigen oder Bremsen stärker als %1 m/s²</translation>
+    </message>
+    <message>
+        <source>no octave band of the ISO range reached</source>
+        <translation>kein Oktavband des ISO-Bereichs erreicht</translation>
+    </message>
+    <message>
+        <source>unknown: estimator off</source>
+        <translation>unbekannt: Schätzer aus</translation>
+    </message>
+    <message>
+        <source>unknown: %1</source>
+        <translation>unbekannt: %1</translation>
+    </message>
+    <message>
+        <source>class %1 (confidence %2), %3 km/h</source>
+        <translation>Klasse %1 (Konfidenz %2), %3 km/h</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::AnalyzeTask</name>
     <message>
         <source>Analysing %1</source>
@@ -495,6 +530,10 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>Mass convergence</source>
         <translation>Massenkonvergenz</translation>
     </message>
+    <message>
+        <source>Road PSD and ISO class</source>
+        <translation>Unebenheitsdichte und ISO-Klasse</translation>
+    </message>
 </context>
 <context>
     <name>ridescope::MassView</name>
@@ -737,6 +776,112 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>%1 (estimated)</source>
         <translation>%1 (geschätzt)</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RoadClassStrip</name>
+    <message>
+        <source>ISO 8608 road class of each roughness window</source>
+        <translation>Straßenklasse nach ISO 8608 jedes Unebenheitsfensters</translation>
+    </message>
+    <message>
+        <source>t = %1–%2 s</source>
+        <translation>t = %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Road class</source>
+        <translation>Straßenklasse</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RoadPsdView</name>
+    <message>
+        <source>Spatial frequency n [cycles/m]</source>
+        <translation>Ortsfrequenz n [Zyklen/m]</translation>
+    </message>
+    <message>
+        <source>Displacement PSD G_d(n) [m³]</source>
+        <translation>Unebenheitsdichte G_d(n) [m³]</translation>
+    </message>
+    <message>
+        <source>ISO 8608 class limits (eq. 3.12, w = 2)</source>
+        <translation>Klassengrenzen nach ISO 8608 (Gl. 3.12, w = 2)</translation>
+    </message>
+    <message>
+        <source>road PSD of the window, front and rear (eq. 4.1)</source>
+        <translation>Unebenheitsdichte des Fensters, vorn und hinten (Gl. 4.1)</translation>
+    </message>
+    <message>
+        <source>octave beyond the window&apos;s reach</source>
+        <translation>Oktave außerhalb der Reichweite des Fensters</translation>
+    </message>
+    <message>
+        <source>octave values (Table 3.3), classified by eq. 3.33</source>
+        <translation>Oktavwerte (Tabelle 3.3), klassiert nach Gl. 3.33</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class</source>
+        <translation>Straßenklasse nach ISO 8608</translation>
+    </message>
+    <message>
+        <source>Distance [km]</source>
+        <translation>Strecke [km]</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its road PSD and ISO 8608 classes</source>
+        <translation>Kundenlasten einer Fahrt schätzen (Menü Fahrt), um ihre Unebenheitsdichte und ISO-8608-Klassen zu sehen</translation>
+    </message>
+    <message>
+        <source>The road roughness of this ride was not estimated</source>
+        <translation>Die Fahrbahnunebenheit dieser Fahrt wurde nicht geschätzt</translation>
+    </message>
+    <message>
+        <source>The ride is shorter than one roughness window</source>
+        <translation>Die Fahrt ist kürzer als ein Unebenheitsfenster</translation>
+    </message>
+    <message>
+        <source>Place the cursor in the plots to see the road PSD of its window</source>
+        <translation>Den Cursor in die Diagramme setzen, um die Unebenheitsdichte seines Fensters zu sehen</translation>
+    </message>
+    <message>
+        <source>No roughness window at the cursor</source>
+        <translation>Kein Unebenheitsfenster am Cursor</translation>
+    </message>
+    <message>
+        <source>t = %1–%2 s</source>
+        <translation>t = %1–%2 s</translation>
+    </message>
+    <message>
+        <source>class %1 mean, G_d(n0) = %2 m³</source>
+        <translation>Mittelwert der Klasse %1, G_d(n0) = %2 m³</translation>
+    </message>
+    <message>
+        <source>Class %1 (confidence %2) at %3 km/h, %4</source>
+        <translation>Klasse %1 (Konfidenz %2) bei %3 km/h, %4</translation>
+    </message>
+    <message>
+        <source>Unknown class (%1), %2</source>
+        <translation>Unbekannte Klasse (%1), %2</translation>
+    </message>
+    <message>
+        <source>estimator off</source>
+        <translation>Schätzer aus</translation>
+    </message>
+    <message>
+        <source>%1 % unknown</source>
+        <translation>%1 % unbekannt</translation>
+    </message>
+    <message>
+        <source>Distance per class, selected %1–%2 s: %3 km, %4</source>
+        <translation>Strecke je Klasse, Auswahl %1–%2 s: %3 km, %4</translation>
+    </message>
+    <message>
+        <source>Distance per class, whole ride: %1 km, %2</source>
+        <translation>Strecke je Klasse, ganze Fahrt: %1 km, %2</translation>
     </message>
 </context>
 <context>

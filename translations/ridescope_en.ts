@@ -45,6 +45,41 @@
     </message>
 </context>
 <context>
+    <name>RoadWindows</name>
+    <message>
+        <source>a signal is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>speed below %1 m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cornering: yaw rate above %1 rad/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>accelerating or braking harder than %1 m/s²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no octave band of the ISO range reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown: estimator off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>class %1 (confidence %2), %3 km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::AnalyzeTask</name>
     <message>
         <source>Analysing %1</source>
@@ -492,6 +527,10 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>Mass convergence</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Road PSD and ISO class</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::MassView</name>
@@ -733,6 +772,112 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     <name>ridescope::RideController</name>
     <message>
         <source>%1 (estimated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RoadClassStrip</name>
+    <message>
+        <source>ISO 8608 road class of each roughness window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t = %1–%2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road class</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::RoadPsdView</name>
+    <message>
+        <source>Spatial frequency n [cycles/m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Displacement PSD G_d(n) [m³]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ISO 8608 class limits (eq. 3.12, w = 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>road PSD of the window, front and rear (eq. 4.1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>octave beyond the window&apos;s reach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>octave values (Table 3.3), classified by eq. 3.33</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ISO 8608 road class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance [km]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see its road PSD and ISO 8608 classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The road roughness of this ride was not estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ride is shorter than one roughness window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the cursor in the plots to see the road PSD of its window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No roughness window at the cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>t = %1–%2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>class %1 mean, G_d(n0) = %2 m³</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Class %1 (confidence %2) at %3 km/h, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown class (%1), %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimator off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 % unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance per class, selected %1–%2 s: %3 km, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance per class, whole ride: %1 km, %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
