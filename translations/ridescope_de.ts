@@ -91,6 +91,89 @@
     </message>
 </context>
 <context>
+    <name>ridescope::BodeView</name>
+    <message>
+        <source>follow the cursor</source>
+        <translation>dem Cursor folgen</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source>The speed is the mean speed of the road roughness window under the plots&apos; cursor</source>
+        <translation>Die Geschwindigkeit ist die mittlere Geschwindigkeit des Rauheitsfensters unter dem Cursor der Diagramme</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Magnitude [–]</source>
+        <translation>Betrag [–]</translation>
+    </message>
+    <message>
+        <source>Phase [°]</source>
+        <translation>Phase [°]</translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation>Frequenz [Hz]</translation>
+    </message>
+    <message>
+        <source>H_ft: front wheel travel</source>
+        <translation>H_ft: Radweg vorn</translation>
+    </message>
+    <message>
+        <source>H_rr: rear wheel travel</source>
+        <translation>H_rr: Radweg hinten</translation>
+    </message>
+    <message>
+        <source>z_s: sprung mass at the COG</source>
+        <translation>z_s: gefederte Masse im Schwerpunkt</translation>
+    </message>
+    <message>
+        <source>The vehicle %1 was analysed with</source>
+        <translation>Das Fahrzeug, mit dem %1 ausgewertet wurde</translation>
+    </message>
+    <message>
+        <source>The reference vehicle: no analysed ride is shown</source>
+        <translation>Das Referenzfahrzeug: keine ausgewertete Fahrt wird angezeigt</translation>
+    </message>
+    <message>
+        <source>No vehicle to draw the transfer functions of: %1</source>
+        <translation>Kein Fahrzeug für die Übertragungsfunktionen: %1</translation>
+    </message>
+    <message>
+        <source>%1: sprung mass %2 kg, wheelbase p = %3 m</source>
+        <translation>%1: gefederte Masse %2 kg, Radstand p = %3 m</translation>
+    </message>
+    <message>
+        <source>, rear delay τ = p / v = %1 s</source>
+        <translation>, Verzögerung hinten τ = p / v = %1 s</translation>
+    </message>
+    <message>
+        <source>bounce</source>
+        <translation>Huben</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>Nicken</translation>
+    </message>
+    <message>
+        <source>front wheel hop</source>
+        <translation>Radspringen vorn</translation>
+    </message>
+    <message>
+        <source>rear wheel hop</source>
+        <translation>Radspringen hinten</translation>
+    </message>
+    <message>
+        <source>%1 %2 Hz</source>
+        <translation>%1 %2 Hz</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::ChannelBrowser</name>
     <message>
         <source>Channel</source>
@@ -324,6 +407,49 @@ An die GPS-Spur angepasster Kreis: r = %1 m</translation>
     </message>
 </context>
 <context>
+    <name>ridescope::HillinessView</name>
+    <message>
+        <source>Elevation [m]</source>
+        <translation>Höhe [m]</translation>
+    </message>
+    <message>
+        <source>H per km [m]</source>
+        <translation>H je km [m]</translation>
+    </message>
+    <message>
+        <source>uphill hₚ, Hₚ</source>
+        <translation>bergauf hₚ, Hₚ</translation>
+    </message>
+    <message>
+        <source>downhill hₙ, Hₙ</source>
+        <translation>bergab hₙ, Hₙ</translation>
+    </message>
+    <message>
+        <source>Δh = hₚ + hₙ</source>
+        <translation>Δh = hₚ + hₙ</translation>
+    </message>
+    <message>
+        <source>GPS altitude</source>
+        <translation>GPS-Höhe</translation>
+    </message>
+    <message>
+        <source>from true slope</source>
+        <translation>aus wahrer Steigung</translation>
+    </message>
+    <message>
+        <source>Distance [km]</source>
+        <translation>Strecke [km]</translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see how hilly its roads are</source>
+        <translation>Kundenlasten einer Fahrt schätzen (Menü Fahrt), um zu sehen, wie hügelig ihre Straßen sind</translation>
+    </message>
+    <message>
+        <source>The hilliness is counted over the distance travelled: the ride needs the speed channel &apos;v&apos;</source>
+        <translation>Die Hügeligkeit wird über die gefahrene Strecke gezählt: Die Fahrt braucht den Geschwindigkeitskanal &apos;v&apos;</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::LoadRideTask</name>
     <message>
         <source>Loading %1</source>
@@ -533,6 +659,14 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>Road PSD and ISO class</source>
         <translation>Unebenheitsdichte und ISO-Klasse</translation>
+    </message>
+    <message>
+        <source>Hilliness</source>
+        <translation>Hügeligkeit</translation>
+    </message>
+    <message>
+        <source>Transfer functions</source>
+        <translation>Übertragungsfunktionen</translation>
     </message>
 </context>
 <context>

@@ -91,6 +91,89 @@
     </message>
 </context>
 <context>
+    <name>ridescope::BodeView</name>
+    <message>
+        <source>follow the cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The speed is the mean speed of the road roughness window under the plots&apos; cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnitude [–]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phase [°]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>H_ft: front wheel travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>H_rr: rear wheel travel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>z_s: sprung mass at the COG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicle %1 was analysed with</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The reference vehicle: no analysed ride is shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No vehicle to draw the transfer functions of: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: sprung mass %2 kg, wheelbase p = %3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, rear delay τ = p / v = %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bounce</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>front wheel hop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rear wheel hop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::ChannelBrowser</name>
     <message>
         <source>Channel</source>
@@ -322,6 +405,49 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
 </context>
 <context>
+    <name>ridescope::HillinessView</name>
+    <message>
+        <source>Elevation [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>H per km [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uphill hₚ, Hₚ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>downhill hₙ, Hₙ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Δh = hₚ + hₙ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GPS altitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from true slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance [km]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the customer loads of a ride (Ride menu) to see how hilly its roads are</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hilliness is counted over the distance travelled: the ride needs the speed channel &apos;v&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::LoadRideTask</name>
     <message>
         <source>Loading %1</source>
@@ -529,6 +655,14 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>Road PSD and ISO class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hilliness</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transfer functions</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
