@@ -454,6 +454,10 @@ sim::Scenario parseScenarioJson(std::string_view json_text, const std::string& s
     }
     s.seed = static_cast<std::uint64_t>(*seed);
   }
+  s.road_max_cpm = r.optionalNumber(root, "", "road_max_cycles_per_m").value_or(s.road_max_cpm);
+  if (!(s.road_max_cpm >= road::kIsoBandMax_cpm && s.road_max_cpm <= 10.0)) {
+    r.fail("road_max_cycles_per_m", "must lie in [2.83, 10], not " + num(s.road_max_cpm));
+  }
   s.sample_rate_hz = r.optionalNumber(root, "", "sample_rate_hz").value_or(s.sample_rate_hz);
   if (!(s.sample_rate_hz >= kMinSampleRate_hz && s.sample_rate_hz <= kMaxSampleRate_hz)) {
     r.fail("sample_rate_hz", "must lie in [10, 10000], not " + num(s.sample_rate_hz));

@@ -202,6 +202,7 @@ QByteArray scenarioToJson(const sim::Scenario& s) {
       {"name", jsonString(s.name)},
       {"vehicle", jsonString(s.vehicle)},
       {"seed", std::to_string(s.seed)},
+      {"road_max_cycles_per_m", number(s.road_max_cpm)},
       {"sample_rate_hz", number(s.sample_rate_hz)},
       {"gps_rate_hz", number(s.gps_rate_hz)},
       {"start", object({{"lat", number(s.start.lat_deg)},

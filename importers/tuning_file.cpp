@@ -170,6 +170,11 @@ const std::array kKeys{
               "Lowest frequency of the response used (the 1 Hz bin of a detrended 1 s window reads low); below "
               "max_frequency_hz."),
     ROUGHNESS(max_frequency_hz, "Hz", kPositive, "Highest frequency of the response used (at most f_s/2)."),
+    ROUGHNESS(prewhitening_differences, "-", kNonNegative,
+              "Differences of the record before the FFT, divided out after (pre-whitening against the "
+              "window's leakage; 0: the thesis' plain periodogram)."),
+    ROUGHNESS(max_band_centre_cpm, "cycles/m", kPositive,
+              "Highest octave band centre used (Table 3.3's top band: 4 cycles/m)."),
     ROUGHNESS(sigma_octaves, "octaves", kPositive,
               "Width σ of the Gaussian weights that smooth the PSD into the octave bands of Table 3.3."),
     ROUGHNESS(min_points_per_band, "-", kPositive, "PSD values an octave band needs to be used in eq. 3.33."),

@@ -201,6 +201,14 @@ TEST(ScenarioFile, ACurveMayEndExactlyWhereItsSegmentEnds) {
       "ride.json"));
 }
 
+TEST(ScenarioFile, TheRoadsBandEndsWhereTheScenarioSays) {
+  EXPECT_DOUBLE_EQ(parseScenarioJson(oneSegment(""), "ride.json").road_max_cpm, road::kIsoBandMax_cpm);
+  EXPECT_DOUBLE_EQ(parseScenarioJson(oneSegment("", R"("road_max_cycles_per_m": 5.66)"), "ride.json").road_max_cpm,
+                   5.66);
+  EXPECT_EQ(refusalMessage(oneSegment("", R"("road_max_cycles_per_m": 1)")),
+            "key 'road_max_cycles_per_m': must lie in [2.83, 10], not 1");
+}
+
 TEST(ScenarioFile, UnknownKeysAreIgnored) {
   const sim::Scenario s = parseScenarioJson(
       R"({"author": "me", "segments": [{"length_m": 100, "road_class": "B", "speed_kmh": 36, "surface": "wet",

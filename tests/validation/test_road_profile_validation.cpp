@@ -96,7 +96,10 @@ std::string classTrack(const std::vector<std::size_t>& classes) {
                 road::letter(road::kAllRoadClasses[c]) + "\", \"speed_kmh\": " + std::to_string(kClassSpeed_kmh[c]) +
                 ", \"slope_pct\": 0}";
   }
-  return R"({"name": "class track", "seed": 5, "load": {"rider_kg": 85}, "segments": [)" + segments + "]}";
+  // The roads carry the class line over Table 3.3's top band, which the classifier reads
+  // (road::classifiedBandsOptions); ISO 8608's fit ends at 2.83 cycles/m.
+  return R"({"name": "class track", "seed": 5, "road_max_cycles_per_m": 5.656854249492381, "load": {"rider_kg": 85}, "segments": [)" +
+         segments + "]}";
 }
 
 struct ClassRun {

@@ -131,24 +131,45 @@ TEST(HillinessValidation, MountainRideClimbAndDescentWithinFivePercent) {
 // Figure 3.13 with the model of eq. 3.15 as the truth: validation::rideLinearRoadTrack,
 // which `ridescope validate road` prints as Table 3.5.
 
-// Not met yet: 93.5 % of the windows (Table 3.5: 99.5 %), every error one class off. The
-// per-band scatter of the smoothed 1 s estimates is ±0.3–0.5 decades (one window holds 1–15
-// periodogram values per octave, each χ²₂-distributed on a road of random phases), against
-// a class spacing of 0.6 decades; see docs/road.md.
-TEST(RoughnessValidation, DISABLED_Table3_5LinearModelTrackClassifiedAsItsClasses) {
-  const validation::RoadTrackRun run = validation::rideLinearRoadTrack(loadVehicle("reference"));
-  ASSERT_EQ(run.predicted.size(), 800u);
-  const validation::ClassConfusion m = validation::confusionOf(run);
+void printConfusion(const validation::ClassConfusion& m) {
   std::printf("  actual \\ predicted   A    B    C    D    E    F    G    H    unknown\n");
   for (std::size_t a = 0; a < 8; ++a) {
     std::printf("  %c                 ", road::letter(road::kAllRoadClasses[a]));
     for (std::size_t p = 0; p < 9; ++p) std::printf("%4d ", m.counts[a][p]);
     std::printf("\n");
   }
-  const double share = m.share();
-  std::printf("  correct: %.1f %%\n", 100.0 * share);
-  EXPECT_GE(share, 0.99);  // Table 3.5: 99.5 %
-  EXPECT_EQ(m.far_off, 0);   // the thesis' four errors were each one class off
+  std::printf("  correct: %.1f %%\n", 100.0 * m.share());
+}
+
+TEST(RoughnessValidation, Table3_5LinearModelTrackClassifiedAsItsClasses) {
+  const validation::RoadTrackRun run = validation::rideLinearRoadTrack(loadVehicle("reference"));
+  ASSERT_EQ(run.predicted.size(), 800u);
+  const validation::ClassConfusion m = validation::confusionOf(run);
+  printConfusion(m);
+  EXPECT_GE(m.share(), validation::kClassShare);  // Table 3.5: 99.5 %
+  EXPECT_EQ(m.far_off, 0);  // the thesis' four errors were each one class off
+}
+
+// The share is no accident of the one road: the same track over five other roads of the
+// same classes meets the share too. A window more than one class off occurs there only as
+// the first window of a class: Figure 3.13's speed drops at once from the last class' v_max
+// to 3 m/s, and the suspension's free response to the faster, other road still rings in
+// that window (it read about one decade high in every band).
+TEST(RoughnessValidation, Table3_5HoldsOnOtherRoadsOfTheSameClasses) {
+  const VehicleParameters vehicle = loadVehicle("reference");
+  for (const std::uint64_t seed : {200u, 300u, 400u, 500u, 600u}) {
+    const validation::RoadTrackRun run = validation::rideLinearRoadTrack(vehicle, seed);
+    const validation::ClassConfusion m = validation::confusionOf(run);
+    std::printf("  seed %u: %.1f %% correct, %d more than one class off\n", static_cast<unsigned>(seed),
+                100.0 * m.share(), m.far_off);
+    EXPECT_GE(m.share(), validation::kClassShare) << "seed " << seed;
+    for (std::size_t i = 0; i < run.predicted.size(); ++i) {
+      const int actual = static_cast<int>(road::index(run.actual[i]));
+      const bool far = !run.predicted[i] || std::abs(static_cast<int>(road::index(*run.predicted[i])) - actual) > 1;
+      const bool first_of_class = i > 0 && run.actual[i - 1] != run.actual[i];
+      EXPECT_TRUE(!far || first_of_class) << "seed " << seed << ", window " << i;
+    }
+  }
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -160,5 +159,15 @@ std::vector<double> generateProfile(RoadClass road_class, double length_m, doubl
                                     std::uint64_t seed, const GeneratorOptions& options) {
   return generateProfile(gdN0Mean_m3(road_class), length_m, dx_m, seed, options);
 }
+
+GeneratorOptions optionsUpTo(double n_max_cpm) {
+  GeneratorOptions options;
+  options.sinusoids = static_cast<std::size_t>(std::lround(
+      static_cast<double>(options.sinusoids) * (n_max_cpm - options.n_min_cpm) / (options.n_max_cpm - options.n_min_cpm)));
+  options.n_max_cpm = n_max_cpm;
+  return options;
+}
+
+GeneratorOptions classifiedBandsOptions() { return optionsUpTo(kClassifiedBandsMax_cpm); }
 
 }  // namespace ridescope::road

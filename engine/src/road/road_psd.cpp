@@ -208,7 +208,7 @@ OctavePsd smoothOctavePoints(std::span<const double> n_cpm, std::span<const doub
       const double t = std::log2(n / band.n_c_cpm) / options.sigma_octaves;
       const double wk = std::exp(-0.5 * t * t);
       wsum += wk;
-      gsum += wk * gd_m3[k];
+      gsum += wk * gd_m3[k] * (options.slope_compensation ? std::pow(n / band.n_c_cpm, kWaviness) : 1.0);
       ++count;
     }
     result.gd_m3[b] = wsum > 0.0 ? gsum / wsum : kNaN;

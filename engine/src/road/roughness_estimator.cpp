@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace ridescope::road {
@@ -38,6 +39,18 @@ RoughnessEstimator::RoughnessEstimator(const VehicleParameters& vehicle, double 
   z_ft_.resize(window_);
   z_rr_.resize(window_);
   psd_.resize(periodogram_->bins());
+  if (tuning.prewhitening_differences < 0 ||
+      static_cast<std::size_t>(tuning.prewhitening_differences) + 4 > window_) {
+    throw std::invalid_argument("RoughnessEstimator: prewhitening_differences must be 0 or more and leave 4 samples");
+  }
+  const auto d = static_cast<std::size_t>(tuning.prewhitening_differences);
+  differenced_.resize(d + window_);
+  history_ft_.assign(d, std::numeric_limits<double>::quiet_NaN());
+  history_rr_.assign(d, std::numeric_limits<double>::quiet_NaN());
+  for (const double f : stack_.frequencies_hz()) {
+    const double d = 2.0 * std::sin(std::numbers::pi * f * dt_);
+    whitening_gain_.push_back(std::pow(d * d, tuning.prewhitening_differences));
+  }
   n_.resize(2 * stack_.frequencies_hz().size());
   g_.resize(n_.size());
 }
@@ -68,6 +81,9 @@ std::optional<RoughnessWindow> RoughnessEstimator::step(const RoughnessSample& s
   if (fill_ < window_) return std::nullopt;
   fill_ = 0;
   RoughnessWindow w = classify();
+  const std::size_t d = history_ft_.size();
+  std::copy(z_ft_.end() - static_cast<std::ptrdiff_t>(d), z_ft_.end(), history_ft_.begin());
+  std::copy(z_rr_.end() - static_cast<std::ptrdiff_t>(d), z_rr_.end(), history_rr_.begin());
   distance_[w.road_class ? index(*w.road_class) : kRoadClassCount] += w.x_end_m - w.x_start_m;
   return w;
 }
@@ -100,30 +116,45 @@ RoughnessWindow RoughnessEstimator::classify() {
   // eq. 3.32 / 4.1 for each wheel, into one set of points (section 4.4.1).
   const auto& f = stack_.frequencies_hz();
   const std::size_t k0 = static_cast<std::size_t>(std::lround(f.front() * m * dt_));
-  auto addWheel = [&](const std::vector<double>& z, model::Output output) {
-    periodogram_->compute(z, dt_, psd_);
+  const std::size_t d = history_ft_.size();
+  auto addWheel = [&](const std::vector<double>& z, const std::vector<double>& history, model::Output output) {
+    // Pre-whitened: d differences in place, y_k = y_k − y_(k−1), over the previous
+    // window's last d samples and the record; without them (the ride's first window) the
+    // record's first d values repeat the first one that has its predecessors.
+    std::copy(history.begin(), history.end(), differenced_.begin());
+    std::copy(z.begin(), z.end(), differenced_.begin() + static_cast<std::ptrdiff_t>(d));
+    const bool continued = std::all_of(history.begin(), history.end(), [](double x) { return std::isfinite(x); });
+    const std::size_t first = continued ? 0 : d;  // the first sample the differences start from
+    for (std::size_t r = 1; r <= d; ++r) {
+      for (std::size_t k = d + window_ - 1; k >= first + r; --k) differenced_[k] -= differenced_[k - 1];
+    }
+    if (!continued) {
+      for (std::size_t k = d; k < 2 * d && 2 * d < d + window_; ++k) differenced_[k] = differenced_[2 * d];
+    }
+    const std::span<const double> record(differenced_.data() + d, window_);
+    periodogram_->compute(record, dt_, psd_);
     for (std::size_t j = 0; j < f.size(); ++j) {
       const double h2 = stack_.gain2(output, f[j], v_mean);
       if (!(h2 > 0.0)) continue;
       n_[points_] = f[j] / v_mean;
-      g_[points_] = v_mean * psd_[k0 + j] / h2;
+      g_[points_] = v_mean * psd_[k0 + j] / whitening_gain_[j] / h2;
       ++points_;
     }
   };
-  if (tuning_.use_front) addWheel(z_ft_, model::Output::TravelFt);
-  if (tuning_.use_rear) addWheel(z_rr_, model::Output::TravelRr);
+  if (tuning_.use_front) addWheel(z_ft_, history_ft_, model::Output::TravelFt);
+  if (tuning_.use_rear) addWheel(z_rr_, history_rr_, model::Output::TravelRr);
 
   OctaveOptions options;
   options.sigma_octaves = tuning_.sigma_octaves;
   options.min_points_per_band = tuning_.min_points_per_band;
   options.n_min_cpm = std::max(kIsoBandMin_cpm, f.front() / v_mean);
-  options.n_max_cpm = std::min(kIsoBandMax_cpm, f.back() / v_mean);
+  options.n_max_cpm = std::min(tuning_.max_band_centre_cpm, f.back() / v_mean);
   w.octaves = smoothOctavePoints(std::span(n_).first(points_), std::span(g_).first(points_), options);
   if (!w.octaves.class_by_octaves) return w;
   w.road_class = w.octaves.class_by_octaves;
-  auto d = w.octaves.distance;
-  std::sort(d.begin(), d.end());
-  w.confidence = (d[1] - d[0]) / static_cast<double>(w.octaves.bands_used);
+  auto distance = w.octaves.distance;
+  std::sort(distance.begin(), distance.end());
+  w.confidence = (distance[1] - distance[0]) / static_cast<double>(w.octaves.bands_used);
   return w;
 }
 

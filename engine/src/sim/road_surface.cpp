@@ -85,6 +85,10 @@ RoadSurface RoadSurface::build(const Scenario& scenario, const Route& route,
   r.dx_m_ = options.dx_m;
   const double dx = options.dx_m;
   const std::size_t n_seg = scenario.segments.size();
+  // The scenario's band end, at the default's spacing Δn, unless it is the options' own.
+  const road::GeneratorOptions generator = scenario.road_max_cpm == options.generator.n_max_cpm
+                                               ? options.generator
+                                               : road::optionsUpTo(scenario.road_max_cpm);
 
   for (std::size_t i = 0; i < n_seg; ++i) {
     r.segments_.push_back(SegmentInfo{route.segmentStart_m(i), route.segmentEnd_m(i), 0.0, 0.0,
@@ -122,7 +126,7 @@ RoadSurface RoadSurface::build(const Scenario& scenario, const Route& route,
     } else {
       const std::uint64_t seed =
           splitmix64(scenario.seed + (static_cast<std::uint64_t>(i) + 1) * 0x9E3779B97F4A7C15ull);
-      const road::ProfileGenerator gen(spec.road_class, seed, options.generator);
+      const road::ProfileGenerator gen(spec.road_class, seed, generator);
       gen.sample(static_cast<double>(ka) * dx, dx, buf);  // eq. 3.13
     }
     for (std::size_t k = 0; k < buf.size(); ++k) {

@@ -21,7 +21,7 @@ double percent(double value, double truth) { return 100.0 * (value - truth) / tr
 
 }  // namespace
 
-RoadTrackRun rideLinearRoadTrack(const VehicleParameters& vehicle) {
+RoadTrackRun rideLinearRoadTrack(const VehicleParameters& vehicle, std::uint64_t seed) {
   constexpr double kRate = 100.0, kDx = 0.02;
   std::vector<double> speed, z;
   std::vector<road::RoadClass> class_of_sample;
@@ -36,13 +36,17 @@ RoadTrackRun rideLinearRoadTrack(const VehicleParameters& vehicle) {
     }
     // Constant acceleration: the class' length is the mean speed times its time.
     const double length = (kTrackStartSpeed_mps + v_max) / 2.0 * kTrackSecondsPerClass;
-    const road::ProfileGenerator profile(c, 100 + road::index(c));
+    const road::ProfileGenerator profile(c, seed + road::index(c), road::classifiedBandsOptions());
     std::vector<double> piece(static_cast<std::size_t>(length / kDx));
     profile.sample(x0, kDx, piece);
     z.insert(z.end(), piece.begin(), piece.end());
     x0 += static_cast<double>(piece.size()) * kDx;
   }
   z.resize(z.size() + 1000, z.back());
+  // The model starts at rest in its equilibrium on z = 0: the road is shifted to start
+  // there, so the first window holds no step response (a constant leaves the PSD alone).
+  const double z0 = z.front();
+  for (double& e : z) e -= z0;
   const model::LinearInPlaneModel model(vehicle, vehicle.sprung_mass_kg);
   const model::LinearRide ride = model::rideLinearModel(model, speed, z, kDx);
 

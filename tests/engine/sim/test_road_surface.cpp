@@ -1,5 +1,7 @@
 #include "ridescope/engine/sim/road_surface.h"
 
+#include "ridescope/engine/road/road_psd.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,11 +18,12 @@ SegmentSpec segment(double length_m, road::RoadClass c) {
   return s;
 }
 
-// sqrt of the ISO PSD of eq. 3.12 integrated over the band: G0 n0^2 (1/n_min - 1/n_max).
+// sqrt of the ISO PSD of eq. 3.12 integrated over the generated band:
+// G0 n0^2 (1/n_min - 1/n_max).
 double closedFormStd(road::RoadClass c) {
   const double g0 = road::gdN0Mean_m3(c);
-  return std::sqrt(g0 * road::kN0_cpm * road::kN0_cpm *
-                   (1.0 / road::kIsoBandMin_cpm - 1.0 / road::kIsoBandMax_cpm));
+  const road::GeneratorOptions band = RoadSurfaceOptions{}.generator;
+  return std::sqrt(g0 * road::kN0_cpm * road::kN0_cpm * (1.0 / band.n_min_cpm - 1.0 / band.n_max_cpm));
 }
 
 TEST(RoadSurface, EverySegmentMatchesItsClassStd) {
@@ -216,6 +219,31 @@ TEST(RoadSurface, GridCoversTenKilometresAtItsStep) {
   const Route route = Route::build(sc);
   const RoadSurface rs = RoadSurface::build(sc, route);
   EXPECT_EQ(rs.grid().size(), 200002u);  // 10 km at 0.05 m, both ends
+}
+
+// A scenario's road_max_cycles_per_m carries the class line over Table 3.3's top band
+// (n_c = 4 cycles/m): the road's Welch PSD there is eq. 3.12's; ISO 8608's default band ends
+// at 2.83 cycles/m and leaves it nearly empty.
+TEST(RoadSurface, TheScenarioCanCarryTheClassLineOverTheTopOctaveBand) {
+  const road::RoadClass c = road::RoadClass::D;
+  const std::size_t top = road::kOctaveCount - 1;
+  auto topBand = [&](double road_max_cpm) {
+    Scenario sc;
+    sc.seed = 11;
+    sc.road_max_cpm = road_max_cpm;
+    sc.segments = {segment(2000.0, c)};
+    const Route route = Route::build(sc);
+    const RoadSurface rs = RoadSurface::build(sc, route);
+    std::vector<double> z;
+    for (double s = 10.0; s < 1990.0; s += 0.05) z.push_back(rs.elevation_m(s));
+    const road::Psd psd = road::displacementPsd(z, 0.05, road::PsdOptions{.tukey_r = 0.5, .segment = 2048});
+    road::OctaveOptions options;
+    options.n_max_cpm = 10.0;
+    return road::smoothOctaves(psd, options).gd_m3[top];
+  };
+  const double line = road::classOctavePsd_m3(c, top);
+  EXPECT_NEAR(std::log10(topBand(road::kClassifiedBandsMax_cpm) / line), 0.0, 0.1);
+  EXPECT_LT(topBand(road::kIsoBandMax_cpm) / line, 0.3);
 }
 
 }  // namespace

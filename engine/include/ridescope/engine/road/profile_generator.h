@@ -34,6 +34,19 @@ struct GeneratorOptions {
   double waviness = kWaviness;         // w of eq. 3.12
 };
 
+// The default options with the band's upper end at n_max_cpm and N scaled so that the
+// spacing Δn stays the default's.
+GeneratorOptions optionsUpTo(double n_max_cpm);
+
+// Eq. 3.12's line carried over every octave band the road classifier reads: Table 3.3 up to
+// the upper edge of its top band (n_c = 4 cycles/m, edge 4 √2 = 5.66 cycles/m), past the
+// 2.83 cycles/m where ISO 8608 ends its straight-line fit. A road with nothing above
+// 2.83 cycles/m reads that band empty and a class too smooth wherever it is one of the few
+// bands a slow window reaches (Figure 4.7). The Table 3.5 test track is generated with it;
+// a scenario asks for it with `road_max_cycles_per_m`.
+inline constexpr double kClassifiedBandsMax_cpm = 5.656854249492381;  // 4 √2
+GeneratorOptions classifiedBandsOptions();
+
 // The sinusoids of one profile; the profile itself is evaluated on demand.
 //
 // Cost: elevation(x) is O(N) sin() calls (about 10-20 ns each); sample() evaluates a whole

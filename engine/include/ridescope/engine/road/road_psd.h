@@ -107,6 +107,13 @@ struct OctaveOptions {
   // A band is used only with at least this many PSD values in it: a band that holds one
   // periodogram value carries its χ²₂ scatter (±0.56 decades) into eq. 3.33 unsmoothed.
   std::size_t min_points_per_band = 1;
+  // Each value is carried to its band's centre along eq. 3.12's line before it is
+  // weighted, G(n) (n / n_c)^w: section 3.5.5 asks the smoothing for "a correct value of
+  // the PSD at the respective centre frequency n_c, even if only a few values are
+  // available", and the mean of a falling PSD's values is that only when they lie
+  // symmetrically about n_c. A window that reaches only the upper half of its lowest band
+  // (n ≥ f_min / v̄) read it 0.2 decades low without this.
+  bool slope_compensation = true;
 };
 
 struct OctavePsd {

@@ -57,8 +57,28 @@ struct RoughnessTuning {
   // below 15 %.
   double min_frequency_hz = 2.0;
   double max_frequency_hz = 50.0;
-  double sigma_octaves = 0.25;    // width of the Gaussian weights in log2(n)
-  std::size_t min_points_per_band = 1;  // PSD values a band needs to be used
+  // The highest octave band centre used: Table 3.3's top band, n_c = 4 cycles/m (EXP 2).
+  // eq. 3.12's straight line ends at 2.83 cycles/m, but Table 3.3 lists the band above it,
+  // and only with it does every speed reach the "minimum of five octave bands" of
+  // Figure 4.7 (at 3–5 m/s the bands n_c = 0.5, 1 and 2 are all eq. 3.12 leaves).
+  double max_band_centre_cpm = 4.0;
+  // Width of the Gaussian weights in log2(n), and the PSD values a band needs to be used.
+  // A 1 s window holds few values per band, each χ²₂-scattered: weights half an octave
+  // wide use a band's edge values too, and a band of one or two values (±0.5 decades) is
+  // left out rather than given the same say in eq. 3.33 as a band of twenty (docs/road.md
+  // has the shares of the Table 3.5 track with each step).
+  double sigma_octaves = 0.5;
+  std::size_t min_points_per_band = 3;
+  // Pre-whitening (Blackman and Tukey): the record is differenced this many times before
+  // the window and the FFT, and the periodogram divided by the differences' gain
+  // |2 sin(π f Δt)|^(2 d) after. The first differences reach back into the previous
+  // window's last d samples (the first window of a ride repeats its first difference).
+  // The wheel travel's spectrum falls by about f⁻⁶ above the wheel hop; the Tukey window with r = 0.05 is nearly rectangular, and its side lobes
+  // (falling only by f⁻²) leak the strong low-frequency power into the top bins, which read
+  // up to 0.4 decades high at 30–50 Hz on the linear model's track. Two differences
+  // flatten the spectrum enough for the leakage to vanish; 0 is the thesis' plain
+  // periodogram.
+  int prewhitening_differences = 2;
   bool use_front = true;          // which wheels' estimates are smoothed together
   bool use_rear = true;
   // Sprung mass of the model in kg (0: the vehicle file's m_s, which includes the rider,
@@ -118,6 +138,9 @@ class RoughnessEstimator {
   model::TransferStack stack_;
   std::unique_ptr<Periodogram> periodogram_;
   std::vector<double> v_, z_ft_, z_rr_, psd_;
+  std::vector<double> differenced_;     // d samples before the record, then the record, pre-whitened
+  std::vector<double> history_ft_, history_rr_;  // the previous window's last d samples
+  std::vector<double> whitening_gain_;  // |2 sin(π f Δt)|^(2 d) on the stack's frequencies
   std::vector<double> n_, g_;
   std::size_t points_ = 0;
   std::size_t fill_ = 0, k_ = 0;

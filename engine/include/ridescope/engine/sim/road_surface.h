@@ -46,7 +46,9 @@ namespace ridescope::sim {
 struct RoadSurfaceOptions {
   double dx_m = 0.05;                // grid of the precomputed profile
   double crossfade_m = 4.0;          // maximum class transition length
-  road::GeneratorOptions generator;  // N = 2000 sinusoids over the ISO band by default
+  // N = 2000 sinusoids over the ISO band by default; a scenario's road_max_cpm moves the
+  // band's upper end (road::optionsUpTo).
+  road::GeneratorOptions generator;
 };
 
 // The classes mixed at s: z_R = cos(pi w / 2) z_from + sin(pi w / 2) z_to. Outside a

@@ -80,6 +80,10 @@ struct Scenario {
   std::string name;
   std::string vehicle = "reference";  // preset name or a vehicle file's path
   std::uint64_t seed = 1;
+  // Upper end of the spatial band of the generated class roads (eq. 3.13): ISO 8608's
+  // 2.83 cycles/m, or up to road::kClassifiedBandsMax_cpm to carry the class line over
+  // Table 3.3's top band too (JSON `road_max_cycles_per_m`).
+  double road_max_cpm = road::kIsoBandMax_cpm;
   double sample_rate_hz = 100.0;
   double gps_rate_hz = 10.0;
   GeoStart start;

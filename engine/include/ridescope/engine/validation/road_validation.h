@@ -16,12 +16,14 @@
 #include "ridescope/engine/loads/loads_chain.h"
 #include "ridescope/engine/ride.h"
 #include "ridescope/engine/road/curve_estimator.h"
+#include "ridescope/engine/road/profile_generator.h"
 #include "ridescope/engine/road/road_class.h"
 #include "ridescope/engine/sim/route.h"
 #include "ridescope/engine/sim/scenario.h"
 #include "ridescope/engine/vehicle.h"
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +41,9 @@ inline constexpr double kHillinessTolerance = 0.05;
 // 100 + class index, dx 0.02 m) linked together; the linear in-plane model of eq. 3.15 with
 // the vehicle's sprung mass rides it at 100 Hz and the roughness estimator classifies its
 // strut travels in 1 s windows. `actual` is the class under the window's first sample.
+// The profiles carry eq. 3.12's line up to the top edge of Table 3.3's highest band
+// (road::classifiedBandsOptions): the classifier reads that band, and at the track's
+// 3–5 m/s it is one of the four it has.
 inline constexpr double kTrackSecondsPerClass = 100.0;
 inline constexpr double kTrackStartSpeed_mps = 3.0;
 
@@ -46,7 +51,9 @@ struct RoadTrackRun {
   std::vector<std::optional<road::RoadClass>> predicted;  // per window; empty: unknown
   std::vector<road::RoadClass> actual;
 };
-RoadTrackRun rideLinearRoadTrack(const VehicleParameters& vehicle);
+// `seed` replaces the 100 of the profiles' seeds (100 + class index): the same track with
+// another road of the same classes.
+RoadTrackRun rideLinearRoadTrack(const VehicleParameters& vehicle, std::uint64_t seed = 100);
 
 // Actual class (rows A–H) against the predicted one (columns A–H, then unknown).
 struct ClassConfusion {
