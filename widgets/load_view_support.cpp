@@ -154,7 +154,16 @@ QCPLegend* legendInLayout(QCustomPlot* plot, QCPAxisRect* rect, int row, int col
   QCPLegend* legend = legendOf(rect);
   if (!legend) return nullptr;
   rect->insetLayout()->take(legend);
-  plot->plotLayout()->addElement(row, column, legend);
+  if (columns > 0) {
+    plot->plotLayout()->addElement(row, column, legend);
+  } else {  // at the top of its cell, an empty element below takes the rest of the height
+    auto* stack = new QCPLayoutGrid;
+    plot->plotLayout()->addElement(row, column, stack);
+    stack->addElement(0, 0, legend);
+    stack->addElement(1, 0, new QCPLayoutElement(plot));
+    stack->setRowStretchFactor(0, 0.001);
+    stack->setRowSpacing(0);
+  }
   legend->setWrap(columns);
   legend->setFillOrder(columns > 0 ? QCPLayoutGrid::foColumnsFirst : QCPLayoutGrid::foRowsFirst, true);
   legend->setColumnSpacing(12);
