@@ -63,8 +63,8 @@
         <translation>Beschleunigen oder Bremsen stärker als %1 m/s²</translation>
     </message>
     <message>
-        <source>no octave band of the ISO range reached</source>
-        <translation>kein Oktavband des ISO-Bereichs erreicht</translation>
+        <source>no octave band reached</source>
+        <translation>kein Oktavband erreicht</translation>
     </message>
     <message>
         <source>unknown: estimator off</source>

@@ -63,7 +63,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>no octave band of the ISO range reached</source>
+        <source>no octave band reached</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1,7 +1,6 @@
 #include "widgets/road_windows.h"
 
 #include "ridescope/engine/analysis.h"
-#include "widgets/load_view_support.h"
 #include "widgets/ride_collection.h"
 
 #include <QCoreApplication>
@@ -17,35 +16,19 @@ struct Text {
   Q_DECLARE_TR_FUNCTIONS(RoadWindows)
 };
 
-// Why the on/off logic of section 4.4.2 switched a window off, from the samples it saw.
-QString reasonOf(std::span<const double> v, std::span<const double> yaw, std::span<const double> s_ft,
-                 std::span<const double> s_rr, double dt, const road::RoughnessTuning& tuning) {
-  const std::size_t m = v.size();
-  if (m == 0) return {};
-  for (std::size_t k = 0; k < m; ++k) {
-    if (!std::isfinite(v[k]) || !std::isfinite(yaw[k]) || !std::isfinite(s_ft[k]) || !std::isfinite(s_rr[k])) {
-      return Text::tr("a signal is missing");
-    }
+// Why the on/off logic of section 4.4.2 switched a window off (the estimator says).
+QString reasonOf(road::RoughnessOff off, const road::RoughnessTuning& tuning) {
+  switch (off) {
+    case road::RoughnessOff::kNone: return {};
+    case road::RoughnessOff::kMissingSignal: return Text::tr("a signal is missing");
+    case road::RoughnessOff::kTooSlow: return Text::tr("speed below %1 m/s").arg(tuning.min_speed_mps, 0, 'f', 1);
+    case road::RoughnessOff::kYawRate:
+      return Text::tr("cornering: yaw rate above %1 rad/s").arg(tuning.max_yaw_rate_radps);
+    case road::RoughnessOff::kAcceleration:
+      return Text::tr("accelerating or braking harder than %1 m/s²").arg(tuning.max_acceleration_mps2);
+    case road::RoughnessOff::kNoBands: return Text::tr("no octave band reached");
   }
-  if (*std::min_element(v.begin(), v.end()) < tuning.min_speed_mps) {
-    return Text::tr("speed below %1 m/s").arg(tuning.min_speed_mps, 0, 'f', 1);
-  }
-  double max_yaw = 0.0;
-  for (const double y : yaw) max_yaw = std::max(max_yaw, std::abs(y));
-  if (max_yaw > tuning.max_yaw_rate_radps) return Text::tr("cornering: yaw rate above %1 rad/s").arg(tuning.max_yaw_rate_radps);
-  double mean = 0.0;
-  for (const double x : v) mean += x;
-  mean /= static_cast<double>(m);
-  double sxy = 0.0, sxx = 0.0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const double dk = static_cast<double>(k) - (static_cast<double>(m) - 1.0) / 2.0;
-    sxy += dk * (v[k] - mean);
-    sxx += dk * dk;
-  }
-  if (sxx > 0.0 && dt > 0.0 && std::abs(sxy / sxx / dt) > tuning.max_acceleration_mps2) {
-    return Text::tr("accelerating or braking harder than %1 m/s²").arg(tuning.max_acceleration_mps2);
-  }
-  return Text::tr("no octave band of the ISO range reached");
+  return {};
 }
 
 }  // namespace
@@ -60,20 +43,6 @@ Windows::Windows(const OpenRide& open) {
   if (!base || base->size() == 0) return;
   const auto t = base->time_s();
   const double t_first = t.front();
-  const double dt = open.analysis->result.summary.sample_rate_hz > 0.0 ? 1.0 / open.analysis->result.summary.sample_rate_hz
-                    : t.size() > 1                                      ? (t.back() - t.front()) / static_cast<double>(t.size() - 1)
-                                                                        : 0.01;
-  const bool any_unknown = std::any_of(summary_->windows.begin(), summary_->windows.end(),
-                                       [](const road::RoughnessWindow& w) { return !w.road_class; });
-  std::vector<double> v, yaw, s_ft, s_rr;
-  const Channel *cv = ride.find("v"), *cy = ride.find("yaw_rate"), *cf = ride.find("s_ft"), *cr = ride.find("s_rr");
-  const bool reasons = any_unknown && cv && cy && cf && cr;
-  if (reasons) {
-    v = loadview::resampled(*cv, t);
-    yaw = loadview::resampled(*cy, t);
-    s_ft = loadview::resampled(*cf, t);
-    s_rr = loadview::resampled(*cr, t);
-  }
   const road::RoughnessTuning& tuning = open.analysis->config.roughness;
   windows_.reserve(summary_->windows.size());
   for (std::size_t i = 0; i < summary_->windows.size(); ++i) {
@@ -87,11 +56,7 @@ Windows::Windows(const OpenRide& open) {
     w.confidence = rw.confidence;
     w.mean_speed_mps = rw.mean_speed_mps;
     w.index = i;
-    if (!rw.road_class && reasons && rw.last_sample < t.size() && rw.first_sample <= rw.last_sample) {
-      const std::size_t a = rw.first_sample, n = rw.last_sample - rw.first_sample + 1;
-      w.reason = reasonOf(std::span(v).subspan(a, n), std::span(yaw).subspan(a, n), std::span(s_ft).subspan(a, n),
-                          std::span(s_rr).subspan(a, n), dt, tuning);
-    }
+    if (!rw.road_class) w.reason = reasonOf(rw.off, tuning);
     windows_.push_back(std::move(w));
   }
 }

@@ -1,8 +1,7 @@
 #pragma once
 // The roughness windows of an analysed ride (section 3.5.4, 4.4.2) as the road views use
 // them: on the ride's time base, with what the window found and, for a window of unknown
-// class, why — read back from the ride's channels with the tuning the analysis ran with
-// (the estimator only says that a window is unknown).
+// class, why (RoughnessWindow::off, with the thresholds of the tuning the analysis ran with).
 
 #include "ridescope/engine/road/roughness_estimator.h"
 

@@ -64,14 +64,16 @@ std::optional<RoughnessWindow> RoughnessEstimator::step(const RoughnessSample& s
   if (fill_ == 0) {
     window_t0_ = t_;
     window_x0_ = x_;
-    window_valid_ = true;
+    window_missing_ = false;
+    window_slow_ = false;
     max_yaw_ = 0.0;
   }
   t_ += dt;
   const bool finite = std::isfinite(s.v_mps) && std::isfinite(s.s_ft_m) && std::isfinite(s.s_rr_m) &&
                       std::isfinite(s.yaw_rate_radps);
   if (std::isfinite(s.v_mps)) x_ += std::abs(s.v_mps) * dt;
-  if (!finite || s.v_mps < tuning_.min_speed_mps) window_valid_ = false;
+  if (!finite) window_missing_ = true;
+  if (s.v_mps < tuning_.min_speed_mps) window_slow_ = true;
   if (std::isfinite(s.yaw_rate_radps)) max_yaw_ = std::max(max_yaw_, std::abs(s.yaw_rate_radps));
   v_[fill_] = s.v_mps;
   z_ft_[fill_] = s.s_ft_m / beta_ft_;  // eq. 4.2: wheel travel from strut travel
@@ -97,7 +99,12 @@ RoughnessWindow RoughnessEstimator::classify() {
   w.last_sample = k_ - 1;
   w.first_sample = k_ - window_;
   points_ = 0;
-  if (!window_valid_ || max_yaw_ > tuning_.max_yaw_rate_radps) return w;
+  if (window_missing_ || window_slow_ || max_yaw_ > tuning_.max_yaw_rate_radps) {
+    w.off = window_missing_ ? RoughnessOff::kMissingSignal
+            : window_slow_  ? RoughnessOff::kTooSlow
+                            : RoughnessOff::kYawRate;
+    return w;
+  }
 
   // Mean speed and the least-squares slope of v over the window: the vehicle's own v̇.
   const double m = static_cast<double>(window_);
@@ -111,7 +118,10 @@ RoughnessWindow RoughnessEstimator::classify() {
     sxx += dk * dk;
   }
   w.mean_speed_mps = v_mean;
-  if (std::abs(sxy / sxx / dt_) > tuning_.max_acceleration_mps2) return w;
+  if (std::abs(sxy / sxx / dt_) > tuning_.max_acceleration_mps2) {
+    w.off = RoughnessOff::kAcceleration;
+    return w;
+  }
 
   // eq. 3.32 / 4.1 for each wheel, into one set of points (section 4.4.1).
   const auto& f = stack_.frequencies_hz();
@@ -150,7 +160,10 @@ RoughnessWindow RoughnessEstimator::classify() {
   options.n_min_cpm = std::max(kIsoBandMin_cpm, f.front() / v_mean);
   options.n_max_cpm = std::min(tuning_.max_band_centre_cpm, f.back() / v_mean);
   w.octaves = smoothOctavePoints(std::span(n_).first(points_), std::span(g_).first(points_), options);
-  if (!w.octaves.class_by_octaves) return w;
+  if (!w.octaves.class_by_octaves) {
+    w.off = RoughnessOff::kNoBands;
+    return w;
+  }
   w.road_class = w.octaves.class_by_octaves;
   auto distance = w.octaves.distance;
   std::sort(distance.begin(), distance.end());

@@ -75,19 +75,28 @@ TEST(RoughnessEstimator, OnOffLogicMakesWindowsUnknown) {
   {  // slower than 3 m/s
     const auto ride = rideClass(RoadClass::C, 2.5, 5.0, 1);
     RoughnessEstimator estimator(vehicle, kRate);
-    for (const auto& w : estimate(ride, estimator)) EXPECT_FALSE(w.road_class.has_value());
+    for (const auto& w : estimate(ride, estimator)) {
+      EXPECT_FALSE(w.road_class.has_value());
+      EXPECT_EQ(w.off, RoughnessOff::kTooSlow);
+    }
     EXPECT_NEAR(estimator.distance_per_class_m()[kRoadClassCount], 12.5, 1e-9);
   }
   {  // cornering: yaw rate above the threshold
     const auto ride = rideClass(RoadClass::C, 10.0, 5.0, 1);
     RoughnessEstimator estimator(vehicle, kRate);
-    for (const auto& w : estimate(ride, estimator, 0.3)) EXPECT_FALSE(w.road_class.has_value());
+    for (const auto& w : estimate(ride, estimator, 0.3)) {
+      EXPECT_FALSE(w.road_class.has_value());
+      EXPECT_EQ(w.off, RoughnessOff::kYawRate);
+    }
   }
   {  // braking at 2 m/s² (the vehicle's own v̇, not a_x)
     model::LinearRide ride = rideClass(RoadClass::C, 10.0, 3.0, 1);
     for (std::size_t k = 0; k < ride.v_mps.size(); ++k) ride.v_mps[k] = 10.0 - 2.0 * static_cast<double>(k) / kRate;
     RoughnessEstimator estimator(vehicle, kRate);
-    for (const auto& w : estimate(ride, estimator)) EXPECT_FALSE(w.road_class.has_value());
+    for (const auto& w : estimate(ride, estimator)) {
+      EXPECT_FALSE(w.road_class.has_value());
+      EXPECT_EQ(w.off, RoughnessOff::kAcceleration);
+    }
   }
   {  // a missing sample spoils its window only
     model::LinearRide ride = rideClass(RoadClass::C, 10.0, 3.0, 1);
@@ -96,7 +105,9 @@ TEST(RoughnessEstimator, OnOffLogicMakesWindowsUnknown) {
     const auto windows = estimate(ride, estimator);
     ASSERT_EQ(windows.size(), 3u);
     EXPECT_TRUE(windows[0].road_class.has_value());
+    EXPECT_EQ(windows[0].off, RoughnessOff::kNone);
     EXPECT_FALSE(windows[1].road_class.has_value());
+    EXPECT_EQ(windows[1].off, RoughnessOff::kMissingSignal);
     EXPECT_TRUE(windows[2].road_class.has_value());
   }
 }

@@ -89,6 +89,16 @@ struct RoughnessTuning {
   double stack_speed_step_mps = 0.5;
 };
 
+// Why a window has no class (the on/off logic of section 4.4.2, in the order it checks).
+enum class RoughnessOff {
+  kNone,            // classified
+  kMissingSignal,   // a sample of v, s_ft, s_rr or the yaw rate is missing
+  kTooSlow,         // a sample below min_speed_mps
+  kYawRate,         // |yaw rate| above max_yaw_rate_radps (cornering)
+  kAcceleration,    // |v̇| above max_acceleration_mps2
+  kNoBands,         // no octave band reached with enough values
+};
+
 // One classified window (profile.md `roughness.segments`, Figure 3.13).
 struct RoughnessWindow {
   double t_start_s = 0.0, t_end_s = 0.0;
@@ -96,6 +106,7 @@ struct RoughnessWindow {
   std::size_t first_sample = 0, last_sample = 0;
   double mean_speed_mps = 0.0;
   std::optional<RoadClass> road_class;  // empty: unknown (on/off logic or no bands)
+  RoughnessOff off = RoughnessOff::kNone;  // why road_class is empty
   double confidence = 0.0;
   OctavePsd octaves;                    // smoothed road PSD (valid when classified)
 };
@@ -145,7 +156,7 @@ class RoughnessEstimator {
   std::size_t points_ = 0;
   std::size_t fill_ = 0, k_ = 0;
   double t_ = 0.0, x_ = 0.0, window_t0_ = 0.0, window_x0_ = 0.0, max_yaw_ = 0.0;
-  bool window_valid_ = true;
+  bool window_missing_ = false, window_slow_ = false;
   std::array<double, kRoadClassCount + 1> distance_{};
 };
 
