@@ -4,6 +4,7 @@
 #include "widgets/load_view_support.h"
 #include "widgets/plot_area.h"
 #include "widgets/ride_collection.h"
+#include "widgets/road_class_palette.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
 
@@ -158,7 +159,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kG = 9.80665;
-const QColor kUnknown(175, 175, 175);
+const QColor kUnknown = unknownRoadClassColour();
 const QColor kCasing(70, 70, 70);
 
 // A numeric cell that sorts by its value, not its text.
@@ -201,16 +202,15 @@ QCPColorGradient divergingGradient() {  // downhill blue, level grey, uphill red
   return g;
 }
 
-QCPColorGradient classGradient(int levels) {  // one distinct colour per class
-  static const std::array<QColor, 8> colours{QColor(26, 150, 65),  QColor(120, 190, 60), QColor(220, 205, 40),
-                                             QColor(250, 150, 40), QColor(230, 70, 40),  QColor(180, 20, 60),
-                                             QColor(120, 20, 120), QColor(40, 20, 80)};
+// One distinct colour per category: the road classes' own palette (road_class_palette.h),
+// repeated beyond eight categories.
+QCPColorGradient classGradient(int levels) {
   QCPColorGradient g;
   g.setLevelCount(std::max(2, levels));
   g.setColorInterpolation(QCPColorGradient::ciRGB);
   for (int k = 0; k < levels; ++k) {
     const double pos = levels > 1 ? static_cast<double>(k) / (levels - 1) : 0.0;
-    g.setColorStopAt(pos, colours[static_cast<std::size_t>(k) % colours.size()]);
+    g.setColorStopAt(pos, roadClassColour(static_cast<std::size_t>(k) % road::kRoadClassCount));
   }
   return g;
 }
