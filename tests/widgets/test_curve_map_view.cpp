@@ -400,7 +400,8 @@ TEST(CurveMapView, Screenshot) {
   f.view.selectCurve(7);  // Figure 3.10 shows curve No. 7
   f.view.customPlot()->replot();
   QTest::qWait(200);
-  const QString dir = QDir::currentPath();
+  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");  // beside the other views' screenshots
+  QDir().mkpath(dir);
   EXPECT_TRUE(f.view.grab().save(dir + QStringLiteral("/curve_map_curve7.png")));
   f.view.selectCurve(0);
   f.view.setColourBy(CurveMapView::kRoadCurviness);  // Figure 3.11
