@@ -13,9 +13,10 @@
 #include "widgets/rainflow_view.h"
 #include "widgets/ride_collection.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
-#include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -153,13 +154,11 @@ TEST(LoadViewsWindow, EstimatedRideFillsTheDockedViews) {
   window.plotArea()->setSelection(0.3 * end, 0.6 * end);
   rainflow->waitForCount();
   QTest::qWait(300);  // let the queued replots paint
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  const QString path = dir + QStringLiteral("/load_views.png");
+  const QString path = testArtifact(QStringLiteral("load_views.png"));
   ASSERT_TRUE(window.grab().save(path));
   EXPECT_GT(QFileInfo(path).size(), 30'000);
   window.plotArea()->clearSelection();
   rainflow->waitForCount();
   QTest::qWait(100);
-  EXPECT_TRUE(rainflow->grab().save(dir + QStringLiteral("/rainflow_view.png")));
+  EXPECT_TRUE(rainflow->grab().save(testArtifact(QStringLiteral("rainflow_view.png"))));
 }

@@ -12,9 +12,10 @@
 #include "widgets/ride_collection.h"
 #include "widgets/scenario_editor.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
-#include <QDir>
 #include <QFile>
 #include <QMessageBox>
 #include <QMimeData>
@@ -129,9 +130,7 @@ TEST(MainWindow, ScreenshotForPeople) {
   ASSERT_NE(openAndWait(window, shortRide()), 0);
   window.plotArea()->setCursorX(30.0);
   window.plotArea()->setSelection(20.0, 40.0);
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  const QString path = dir + QStringLiteral("/main_window.png");
+  const QString path = testArtifact(QStringLiteral("main_window.png"));
   ASSERT_TRUE(window.grab().save(path));
   EXPECT_GT(QFileInfo(path).size(), 10'000);
 }
@@ -198,10 +197,8 @@ TEST(MainWindow, SampleRideOpensWithItsTruth) {
   const int last = plots->plotCount() - 1;
   ASSERT_EQ(plots->traces(last).value(0).channel, QStringLiteral("true_Fz_ft"));
   EXPECT_NE(plots->graph(last, 0)->pen().style(), Qt::SolidLine);
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
   QTest::qWait(200);  // let the queued replot paint
-  ASSERT_TRUE(window.grab().save(dir + QStringLiteral("/sample_ride.png")));
+  ASSERT_TRUE(window.grab().save(testArtifact(QStringLiteral("sample_ride.png"))));
 }
 
 TEST(MainWindow, NewVirtualRideIsSimulatedAndOpened) {
@@ -281,7 +278,5 @@ TEST(MainWindow, EstimatedLoadsOpenBesideTheirTruth) {
   EXPECT_LT(error / n, 0.01);
   window.resize(1600, 1000);
   QTest::qWait(200);  // let the queued replot paint
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  EXPECT_TRUE(window.grab().save(dir + QStringLiteral("/estimated_loads.png")));
+  EXPECT_TRUE(window.grab().save(testArtifact(QStringLiteral("estimated_loads.png"))));
 }

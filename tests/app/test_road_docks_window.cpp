@@ -13,9 +13,10 @@
 #include "widgets/plot_area.h"
 #include "widgets/ride_collection.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
-#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
@@ -39,12 +40,6 @@ int simulateAndEstimateSample(MainWindow& window) {
   window.rideController()->analyze(simulated);
   if (!opened.wait(120'000)) return 0;
   return opened.takeFirst().at(0).toInt();
-}
-
-QString artifact(const QString& name) {
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  return dir + QLatin1Char('/') + name;
 }
 
 }  // namespace
@@ -105,9 +100,9 @@ TEST(RoadDocksWindow, HillinessAndBodeShowTheEstimatedRide) {
   for (const auto& [name, file] : {std::pair{"HillinessDock", "hilliness_dock.png"}, std::pair{"BodeDock", "bode_dock.png"}}) {
     auto* dock = window.findChild<QDockWidget*>(QString::fromLatin1(name));
     EXPECT_TRUE(dock->isVisible()) << name;
-    const QString path = artifact(QString::fromLatin1(file));
+    const QString path = testArtifact(QString::fromLatin1(file));
     ASSERT_TRUE(dock->grab().save(path)) << name;
     EXPECT_GT(QFileInfo(path).size(), 15'000) << name;
   }
-  EXPECT_TRUE(window.grab().save(artifact(QStringLiteral("road_docks_window.png"))));
+  EXPECT_TRUE(window.grab().save(testArtifact(QStringLiteral("road_docks_window.png"))));
 }

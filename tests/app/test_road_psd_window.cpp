@@ -12,9 +12,10 @@
 #include "widgets/road_class_strip.h"
 #include "widgets/road_psd_view.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
-#include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QSignalSpy>
@@ -89,10 +90,8 @@ TEST(RoadPsdWindow, EstimatedRideFillsThePsdDockAndTheStrip) {
   window.plotArea()->setSelection(0.25 * r.windows.back().t_end_s, 0.55 * r.windows.back().t_end_s);
   dock->raise();
   QTest::qWait(300);
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  const QString path = dir + QStringLiteral("/road_psd_window.png");
+  const QString path = testArtifact(QStringLiteral("road_psd_window.png"));
   ASSERT_TRUE(window.grab().save(path));
   EXPECT_GT(QFileInfo(path).size(), 30'000);
-  EXPECT_TRUE(psd->grab().save(dir + QStringLiteral("/road_psd_dock.png")));
+  EXPECT_TRUE(psd->grab().save(testArtifact(QStringLiteral("road_psd_dock.png"))));
 }

@@ -18,10 +18,11 @@
 #include "widgets/qcustomplot_include.h"
 #include "widgets/ride_collection.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QSlider>
@@ -90,12 +91,6 @@ double barAt(QCPBars* bars, double key_km) {
 
 void expectRelative(double actual, double expected, double rel, const char* what) {
   EXPECT_NEAR(actual, expected, rel * std::abs(expected)) << what;
-}
-
-QString artifact(const QString& name) {
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  return dir + QLatin1Char('/') + name;
 }
 
 // ---- Bode ----
@@ -271,7 +266,7 @@ TEST(HillinessView, FollowsThePlotsInKilometres) {
   EXPECT_GE(all.upper, 3.05 - 1e-9);
 
   view.customPlot()->replot();
-  EXPECT_TRUE(view.grab().save(artifact(QStringLiteral("hilliness_view.png"))));
+  EXPECT_TRUE(view.grab().save(testArtifact(QStringLiteral("hilliness_view.png"))));
 }
 
 TEST(BodeView, PeaksAtTheQuarterCarFrequencies) {
@@ -321,7 +316,7 @@ TEST(BodeView, PeaksAtTheQuarterCarFrequencies) {
   EXPECT_NEAR(view.magnitudeRect()->axis(QCPAxis::atBottom)->range().lower, 0.5, 1e-12);
   EXPECT_NEAR(view.magnitudeRect()->axis(QCPAxis::atBottom)->range().upper, 50.0, 1e-12);
   view.customPlot()->replot();
-  EXPECT_TRUE(view.grab().save(artifact(QStringLiteral("bode_view_decoupled.png"))));
+  EXPECT_TRUE(view.grab().save(testArtifact(QStringLiteral("bode_view_decoupled.png"))));
 }
 
 TEST(BodeView, QuasiStaticLimit) {

@@ -14,9 +14,10 @@
 
 #include "../engine/model/test_vehicle.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
-#include <QDir>
 #include <QFileInfo>
 #include <QTest>
 #include <QVBoxLayout>
@@ -343,13 +344,12 @@ TEST(RoadViews, ScreenshotsOfTheViews) {
   QTest::qWait(200);
   v.psd->psdPlot()->replot();
   v.psd->barPlot()->replot();
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");
-  QDir().mkpath(dir);
-  ASSERT_TRUE(v.psd->grab().save(dir + QStringLiteral("/road_psd_view.png")));
-  ASSERT_TRUE(v.window.grab().save(dir + QStringLiteral("/road_class_strip.png")));
+  const QString view = testArtifact(QStringLiteral("road_psd_view.png"));
+  ASSERT_TRUE(v.psd->grab().save(view));
+  ASSERT_TRUE(v.window.grab().save(testArtifact(QStringLiteral("road_class_strip.png"))));
   v.plots->setCursorX(w[21].t0_s + 0.4);
   QTest::qWait(100);
   v.psd->psdPlot()->replot();
-  ASSERT_TRUE(v.psd->grab().save(dir + QStringLiteral("/road_psd_view_unknown.png")));
-  EXPECT_GT(QFileInfo(dir + QStringLiteral("/road_psd_view.png")).size(), 20'000);
+  ASSERT_TRUE(v.psd->grab().save(testArtifact(QStringLiteral("road_psd_view_unknown.png"))));
+  EXPECT_GT(QFileInfo(view).size(), 20'000);
 }
