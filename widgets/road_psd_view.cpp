@@ -32,7 +32,7 @@ void fillLine(QCPGraph* g, double gd_n0) {
   QVector<double> keys, values;
   for (double n = 1e-3; n <= 1e2 * (1.0 + 1e-12); n *= 10.0) {
     keys.append(n);
-    values.append(gd_n0 * std::pow(n / road::kN0_cpm, -road::kWaviness));
+    values.append(road::isoPsd_m3(gd_n0, n));
   }
   g->setData(keys, values, true);
 }

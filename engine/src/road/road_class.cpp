@@ -42,10 +42,12 @@ RoadClass classify(double gd_n0_m3) {
   return RoadClass::H;
 }
 
-double classPsd_m3(RoadClass c, double n_cpm) {
+double isoPsd_m3(double gd_n0_m3, double n_cpm) {
   const double r = n_cpm / kN0_cpm;
-  return gdN0Mean_m3(c) / (r * r);  // eq. 3.12 with w = 2
+  return gd_n0_m3 / (r * r);  // w = 2
 }
+
+double classPsd_m3(RoadClass c, double n_cpm) { return isoPsd_m3(gdN0Mean_m3(c), n_cpm); }
 
 const RoadClassInfo& info(RoadClass c) { return kTable31[index(c)]; }
 

@@ -43,6 +43,8 @@ double gdN0Upper_m3(RoadClass c);
 // upper limit are A, above G's upper limit H (non-positive or NaN input: A).
 RoadClass classify(double gd_n0_m3);
 
+// eq. 3.12 with w = 2: G_d(n) = G_d(n0) (n / n0)^-w, in m^3, n in cycles/m.
+double isoPsd_m3(double gd_n0_m3, double n_cpm);
 // The ideal class PSD of eq. 3.12 at spatial frequency n (cycles/m), in m^3.
 double classPsd_m3(RoadClass c, double n_cpm);
 
