@@ -12,6 +12,7 @@ add_library(ridescope_engine
   src/road/road_psd.cpp
   src/road/iri.cpp
   src/road/curve_estimator.cpp
+  src/road/circle_fit.cpp
   src/road/hilliness.cpp
   src/road/roughness_estimator.cpp
   src/sample_vector.cpp

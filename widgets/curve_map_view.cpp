@@ -25,124 +25,6 @@
 
 namespace ridescope {
 namespace curvemap {
-namespace {
-
-// Solves the n×n system a x = b (n ≤ 3) by Gaussian elimination with partial pivoting.
-template <std::size_t N>
-bool solve(std::array<std::array<double, N>, N> a, std::array<double, N>& b) {
-  for (std::size_t c = 0; c < N; ++c) {
-    std::size_t p = c;
-    for (std::size_t r = c + 1; r < N; ++r) {
-      if (std::abs(a[r][c]) > std::abs(a[p][c])) p = r;
-    }
-    if (!(std::abs(a[p][c]) > 1e-300)) return false;
-    std::swap(a[p], a[c]);
-    std::swap(b[p], b[c]);
-    for (std::size_t r = c + 1; r < N; ++r) {
-      const double f = a[r][c] / a[c][c];
-      for (std::size_t k = c; k < N; ++k) a[r][k] -= f * a[c][k];
-      b[r] -= f * b[c];
-    }
-  }
-  for (std::size_t c = N; c-- > 0;) {
-    for (std::size_t k = c + 1; k < N; ++k) b[c] -= a[c][k] * b[k];
-    b[c] /= a[c][c];
-  }
-  return true;
-}
-
-double rmsOf(std::span<const double> x, std::span<const double> y, const Circle& c) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double d = std::hypot(x[i] - c.east_m, y[i] - c.north_m) - c.radius_m;
-    sum += d * d;
-  }
-  return x.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(x.size()));
-}
-
-}  // namespace
-
-std::optional<Circle> fitCircle(std::span<const double> x, std::span<const double> y) {
-  const std::size_t n = std::min(x.size(), y.size());
-  if (n < 3) return std::nullopt;
-  // Centred coordinates keep the normal equations well conditioned far from the origin.
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    mx += x[i];
-    my += y[i];
-  }
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  // Kåsa: x² + y² + D x + E y + F = 0 in the least-squares sense (linear in D, E, F).
-  std::array<std::array<double, 3>, 3> a{};
-  std::array<double, 3> b{};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double u = x[i] - mx, v = y[i] - my, w = -(u * u + v * v);
-    const std::array<double, 3> row{u, v, 1.0};
-    for (std::size_t r = 0; r < 3; ++r) {
-      for (std::size_t c = 0; c < 3; ++c) a[r][c] += row[r] * row[c];
-      b[r] += row[r] * w;
-    }
-  }
-  if (!solve<3>(a, b)) return std::nullopt;
-  double ca = -b[0] / 2.0, cb = -b[1] / 2.0;
-  const double r2 = ca * ca + cb * cb - b[2];
-  if (!(r2 > 0.0) || !std::isfinite(r2)) return std::nullopt;
-  double r = std::sqrt(r2);
-  // Gauss–Newton on the geometric distances ρ_i − r.
-  for (int iteration = 0; iteration < 50; ++iteration) {
-    std::array<std::array<double, 3>, 3> jtj{};
-    std::array<double, 3> jtr{};
-    for (std::size_t i = 0; i < n; ++i) {
-      const double u = x[i] - mx - ca, v = y[i] - my - cb, rho = std::hypot(u, v);
-      if (!(rho > 0.0)) continue;
-      const std::array<double, 3> j{-u / rho, -v / rho, -1.0};
-      const double res = rho - r;
-      for (std::size_t p = 0; p < 3; ++p) {
-        for (std::size_t q = 0; q < 3; ++q) jtj[p][q] += j[p] * j[q];
-        jtr[p] -= j[p] * res;
-      }
-    }
-    if (!solve<3>(jtj, jtr)) break;
-    ca += jtr[0];
-    cb += jtr[1];
-    r += jtr[2];
-    if (std::abs(jtr[0]) + std::abs(jtr[1]) + std::abs(jtr[2]) < 1e-9 * (1.0 + r)) break;
-  }
-  if (!(r > 0.0) || !std::isfinite(r)) return std::nullopt;
-  Circle c{ca + mx, cb + my, r, 0.0};
-  c.rms_m = rmsOf(x.first(n), y.first(n), c);
-  return c;
-}
-
-std::optional<Circle> fitCircleOfRadius(std::span<const double> x, std::span<const double> y, double radius_m,
-                                        const Circle& start) {
-  const std::size_t n = std::min(x.size(), y.size());
-  if (n < 2 || !(radius_m > 0.0)) return std::nullopt;
-  double ca = start.east_m, cb = start.north_m;
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    std::array<std::array<double, 2>, 2> jtj{};
-    std::array<double, 2> jtr{};
-    for (std::size_t i = 0; i < n; ++i) {
-      const double u = x[i] - ca, v = y[i] - cb, rho = std::hypot(u, v);
-      if (!(rho > 0.0)) continue;
-      const std::array<double, 2> j{-u / rho, -v / rho};
-      const double res = rho - radius_m;
-      for (std::size_t p = 0; p < 2; ++p) {
-        for (std::size_t q = 0; q < 2; ++q) jtj[p][q] += j[p] * j[q];
-        jtr[p] -= j[p] * res;
-      }
-    }
-    if (!solve<2>(jtj, jtr)) return std::nullopt;
-    ca += jtr[0];
-    cb += jtr[1];
-    if (std::abs(jtr[0]) + std::abs(jtr[1]) < 1e-9 * (1.0 + radius_m)) break;
-  }
-  if (!std::isfinite(ca) || !std::isfinite(cb)) return std::nullopt;
-  Circle c{ca, cb, radius_m, 0.0};
-  c.rms_m = rmsOf(x.first(n), y.first(n), c);
-  return c;
-}
 
 double roundLength(double max_m) {
   if (!(max_m > 0.0) || !std::isfinite(max_m)) return 0.0;
@@ -1017,12 +899,12 @@ void CurveMapView::showCurve(int curve_id) {
     sx = x;
     sy = y;
   }
-  fitted_ = curvemap::fitCircle(sx, sy);
+  fitted_ = road::fitCircle(sx, sy);
   // The estimate of Figure 3.10: radius r̄_c, centre nearest the curve's points, started
   // on the concave side at r̄_c from the curve's middle.
-  const std::optional<curvemap::Circle> all = curvemap::fitCircle(x, y);
+  const std::optional<road::Circle> all = road::fitCircle(x, y);
   const QPointF mid(x[x.size() / 2], y[y.size() / 2]);
-  curvemap::Circle start{mid.x(), mid.y(), e->mean_radius_m, 0.0};
+  road::Circle start{mid.x(), mid.y(), e->mean_radius_m, 0.0};
   if (all) {
     const double dx = all->east_m - mid.x(), dy = all->north_m - mid.y(), d = std::hypot(dx, dy);
     if (d > 0.0) {
@@ -1030,10 +912,10 @@ void CurveMapView::showCurve(int curve_id) {
       start.north_m = mid.y() + dy / d * e->mean_radius_m;
     }
   }
-  classification_ = curvemap::fitCircleOfRadius(x, y, e->mean_radius_m, start);
+  classification_ = road::fitCircleOfRadius(x, y, e->mean_radius_m, start);
   if (classification_) {
     // The arc of γ̄ centred on the middle of the curve's own turn, turning to its side.
-    const curvemap::Circle& c = *classification_;
+    const road::Circle& c = *classification_;
     const double side = e->mean_roll_rad >= 0.0 ? 1.0 : -1.0;  // left: counter-clockwise
     const double a0 = std::atan2(y.front() - c.north_m, x.front() - c.east_m);
     double turned = 0.0, previous = a0;

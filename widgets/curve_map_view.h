@@ -25,6 +25,7 @@
 // Drawing keeps a point every few metres of the track (about 20 000 for any ride), the
 // lookups of clicks and of the cursor use every fix.
 
+#include "ridescope/engine/road/circle_fit.h"
 #include "widgets/qcustomplot_include.h"
 #include "widgets/trace.h"
 
@@ -51,22 +52,6 @@ class RideCollection;
 struct OpenRide;
 
 namespace curvemap {
-
-struct Circle {
-  double east_m = 0.0;
-  double north_m = 0.0;
-  double radius_m = 0.0;
-  double rms_m = 0.0;  // root mean square of the points' distances from the circle
-};
-
-// The circle through the points in the least-squares sense of their geometric distance:
-// the algebraic (Kåsa) fit as the start, then Gauss–Newton on the distances. nullopt for
-// fewer than three points or points on a line.
-std::optional<Circle> fitCircle(std::span<const double> east_m, std::span<const double> north_m);
-// The centre of the circle of the given radius nearest the points (geometric least
-// squares), started from the centre `start`.
-std::optional<Circle> fitCircleOfRadius(std::span<const double> east_m, std::span<const double> north_m,
-                                        double radius_m, const Circle& start);
 
 // A round length (1, 2 or 5 × 10^k m) no longer than `max_m`.
 double roundLength(double max_m);
@@ -132,8 +117,8 @@ class CurveMapView : public QWidget {
   // The curve selected in the table (its id, 0: none), its Figure 3.10 arc and free fit.
   int selectedCurve() const { return selected_curve_; }
   void selectCurve(int curve_id);
-  std::optional<curvemap::Circle> classificationCircle() const { return classification_; }
-  std::optional<curvemap::Circle> fittedCircle() const { return fitted_; }
+  std::optional<road::Circle> classificationCircle() const { return classification_; }
+  std::optional<road::Circle> fittedCircle() const { return fitted_; }
 
   QCustomPlot* customPlot() const { return plot_; }
   QCPColorScale* colourScale() const { return scale_; }
@@ -173,8 +158,8 @@ class CurveMapView : public QWidget {
   std::vector<TrackPoint> track_;
   std::vector<std::size_t> drawn_;
   std::vector<double> drawn_values_;
-  std::optional<curvemap::Circle> classification_;
-  std::optional<curvemap::Circle> fitted_;
+  std::optional<road::Circle> classification_;
+  std::optional<road::Circle> fitted_;
 
   QComboBox* colour_box_;
   QLabel* placeholder_;

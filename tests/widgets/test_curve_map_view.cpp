@@ -17,10 +17,11 @@
 #include "widgets/plot_area.h"
 #include "widgets/ride_collection.h"
 
+#include "../support/artifacts.h"
+
 #include <gtest/gtest.h>
 
 #include <QComboBox>
-#include <QDir>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QTableWidget>
@@ -113,31 +114,7 @@ double integral(const Channel& v, double t0, double t1) {
 
 }  // namespace
 
-TEST(CurveMapFit, CircleThroughExactPointsIsTheCircle) {
-  // 40 points over 200° of the circle (1000, 200), r = 35 m: the fit is exact.
-  std::vector<double> x, y;
-  for (int k = 0; k < 40; ++k) {
-    const double a = 0.3 + 200.0 / 180.0 * std::numbers::pi * k / 39.0;
-    x.push_back(1000.0 + 35.0 * std::cos(a));
-    y.push_back(200.0 + 35.0 * std::sin(a));
-  }
-  const auto c = curvemap::fitCircle(x, y);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_NEAR(c->east_m, 1000.0, 1e-7);
-  EXPECT_NEAR(c->north_m, 200.0, 1e-7);
-  EXPECT_NEAR(c->radius_m, 35.0, 1e-7);
-  EXPECT_LT(c->rms_m, 1e-7);
-  // With the radius given, the centre comes back from a start 10 m off.
-  const auto fixed = curvemap::fitCircleOfRadius(x, y, 35.0, {1008.0, 194.0, 35.0, 0.0});
-  ASSERT_TRUE(fixed.has_value());
-  EXPECT_NEAR(fixed->east_m, 1000.0, 1e-7);
-  EXPECT_NEAR(fixed->north_m, 200.0, 1e-7);
-  // Points on a line have no circle.
-  const std::vector<double> line{0, 1, 2, 3};
-  EXPECT_FALSE(curvemap::fitCircle(line, line).has_value());
-}
-
-TEST(CurveMapFit, RoundLengthsOfTheScaleBar) {
+TEST(CurveMapScaleBar, LengthsAreRound) {
   EXPECT_DOUBLE_EQ(curvemap::roundLength(740.0), 500.0);
   EXPECT_DOUBLE_EQ(curvemap::roundLength(1999.0), 1000.0);
   EXPECT_DOUBLE_EQ(curvemap::roundLength(2000.0), 2000.0);
@@ -400,14 +377,12 @@ TEST(CurveMapView, Screenshot) {
   f.view.selectCurve(7);  // Figure 3.10 shows curve No. 7
   f.view.customPlot()->replot();
   QTest::qWait(200);
-  const QString dir = QStringLiteral(RIDESCOPE_BINARY_DIR "/artifacts");  // beside the other views' screenshots
-  QDir().mkpath(dir);
-  EXPECT_TRUE(f.view.grab().save(dir + QStringLiteral("/curve_map_curve7.png")));
+  EXPECT_TRUE(f.view.grab().save(testArtifact(QStringLiteral("curve_map_curve7.png"))));
   f.view.selectCurve(0);
   f.view.setColourBy(CurveMapView::kRoadCurviness);  // Figure 3.11
   f.view.customPlot()->replot();
   QTest::qWait(200);
-  const QString path = dir + QStringLiteral("/curve_map_per_km.png");
+  const QString path = testArtifact(QStringLiteral("curve_map_per_km.png"));
   ASSERT_TRUE(f.view.grab().save(path));
   EXPECT_GT(QFileInfo(path).size(), 20'000);
 }
