@@ -37,6 +37,9 @@ add_library(ridescope_engine
   src/loads/loads_chain.cpp
   src/validation/loads_validation.cpp
   src/validation/road_validation.cpp
+  src/impact/classifier.cpp
+  src/impact/decision_tree.cpp
+  src/impact/pending_classifiers.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
