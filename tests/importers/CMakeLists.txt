@@ -15,3 +15,12 @@ ridescope_gtest(test_sim_files SANITIZE
 ridescope_gtest(test_scenario_writer SANITIZE SOURCES test_scenario_writer.cpp LIBS ridescope::importers)
 # The estimators' tuning of a vehicle file (vehicle.md; docs/tuning.md is generated from it).
 ridescope_gtest(test_tuning_file SANITIZE SOURCES test_tuning_file.cpp LIBS ridescope::importers)
+# The labels file of the labelling tool; a child process that saves it in a loop is killed
+# to prove the writes atomic.
+add_executable(labels_autosave_child labels_autosave_child.cpp)
+target_link_libraries(labels_autosave_child PRIVATE ridescope::importers)
+ridescope_warnings(labels_autosave_child)
+ridescope_sanitize(labels_autosave_child)
+ridescope_gtest(test_labels_file SANITIZE SOURCES test_labels_file.cpp LIBS ridescope::importers)
+add_dependencies(test_labels_file labels_autosave_child)
+target_compile_definitions(test_labels_file PRIVATE RIDESCOPE_LABELS_CHILD="$<TARGET_FILE:labels_autosave_child>")
