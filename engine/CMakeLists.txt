@@ -39,10 +39,18 @@ add_library(ridescope_engine
   src/validation/road_validation.cpp
   src/impact/classifier.cpp
   src/impact/decision_tree.cpp
-  src/impact/pending_classifiers.cpp
+  src/impact/discriminant.cpp
+  src/impact/naive_bayes.cpp
+  src/impact/logistic_regression.cpp
+  src/impact/knn.cpp
+  src/impact/svm.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ridescope_engine PUBLIC Eigen3::Eigen PkgConfig::FFTW3)
+# libsvm (Debian's libsvm-dev: a plain library, header <libsvm/svm.h>) trains the SVMs of
+# src/impact/svm.cpp; nothing outside the engine sees it.
+find_library(RIDESCOPE_LIBSVM svm REQUIRED)
+target_link_libraries(ridescope_engine PRIVATE ${RIDESCOPE_LIBSVM})
 ridescope_warnings(ridescope_engine)
 ridescope_sanitize(ridescope_engine)

@@ -69,11 +69,15 @@ std::string_view name(ClassifierKind kind);                   // "tree", "logreg
 std::string_view displayName(ClassifierKind kind);            // "Decision tree", …
 std::optional<ClassifierKind> parseClassifierKind(std::string_view name);
 
+// The largest k of the nearest-neighbour classifier.
+inline constexpr int kMaxNearestNeighbours = 100;
+
 struct ClassifierOptions {
   int tree_max_leaves = 4;        // Figure 4.14: "a maximum number of four leafs"
   int tree_min_leaf_size = 1;
-  int knn_k = 1;                  // Table 4.4: k = 1
-  double logreg_l2 = 1e-4;        // ridge on the weights (not the intercepts)
+  int knn_k = 1;                  // Table 4.4: k = 1 (1 … kMaxNearestNeighbours)
+  double logreg_l2 = 1e-4;        // ridge λ on the weights (not the intercepts), added as
+                                  // λ/2 ‖w‖² to the summed log-loss (scikit-learn's C = 1/λ)
   double svm_c = 1.0;             // libsvm's C
   double svm_gamma = 0.5;         // RBF and polynomial γ, on standardised features
   double svm_coef0 = 1.0;         // polynomial kernel (γ xᵀy + coef0)²
