@@ -148,7 +148,8 @@ const ImpactLabel* LabelledRide::near(double t_s, double tolerance_s) const {
 RideLookup LabelSet::lookup(std::string_view path, std::string_view sha256) const {
   const int same = indexOf(sha256);
   if (same >= 0) return {RideMatch::Same, static_cast<std::size_t>(same)};
-  for (std::size_t i = 0; i < rides.size(); ++i) {
+  // The version labelled last of a file labelled in several versions.
+  for (std::size_t i = rides.size(); i-- > 0;) {
     if (rides[i].path == path) return {RideMatch::Changed, i};
   }
   return {};
@@ -238,9 +239,6 @@ LabelSet parseLabelsJson(std::string_view json_text, const std::string& source_n
     for (std::size_t j = 0; j < set.rides.size(); ++j) {
       if (set.rides[j].sha256 == ride.sha256) {
         refuse(source_name, where + ".sha256", "the same file as rides[" + std::to_string(j) + "]");
-      }
-      if (set.rides[j].path == ride.path) {
-        refuse(source_name, where + ".path", "the same path as rides[" + std::to_string(j) + "]");
       }
     }
     set.rides.push_back(std::move(ride));

@@ -66,10 +66,13 @@ struct RideLookup {
 };
 
 struct LabelSet {
-  std::vector<LabelledRide> rides;  // one per sha256 and per path
+  // One per sha256. A file labelled again after it changed has one entry a version, all
+  // with its path (the earlier ones kept as they were).
+  std::vector<LabelledRide> rides;
   bool operator==(const LabelSet&) const = default;
 
-  // By sha256 first (bytes that were labelled, wherever they lie now), then by path.
+  // By sha256 first (bytes that were labelled, wherever they lie now), then by path (the
+  // entry added last of that path).
   RideLookup lookup(std::string_view path, std::string_view sha256) const;
   // The ride of that sha256; -1 when none.
   int indexOf(std::string_view sha256) const;

@@ -246,7 +246,13 @@ TEST(LabelsFileRefusals, NameTheFileAndTheKey) {
   const std::string b = R"({"path": "b.csv", "sha256": ")" + sha('a') + R"(", "events": []})";
   const std::string c = R"({"path": "a.csv", "sha256": ")" + sha('c') + R"(", "events": []})";
   EXPECT_EQ(refusal(head + a + "," + b + "]}"), "labels.json: key 'rides[1].sha256': the same file as rides[0]");
-  EXPECT_EQ(refusal(head + a + "," + c + "]}"), "labels.json: key 'rides[1].path': the same path as rides[0]");
+  // A file labelled in two versions: two entries of one path.
+  const LabelSet versions = parseLabelsJson(head + a + "," + c + "]}", "labels.json", "/data/labels");
+  ASSERT_EQ(versions.rides.size(), 2u);
+  EXPECT_EQ(versions.lookup("/data/labels/a.csv", sha('c')).index, 1u);
+  const RideLookup third = versions.lookup("/data/labels/a.csv", sha('d'));
+  EXPECT_EQ(third.match, RideMatch::Changed);
+  EXPECT_EQ(third.index, 1u);  // the version labelled last
 }
 
 TEST_F(LabelsFile, AMissingFileIsNamed) {
