@@ -17,6 +17,7 @@ add_library(ridescope_importers
   simulation_files.cpp
   resources.cpp
   labels_file.cpp
+  feature_table.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
