@@ -2,5 +2,13 @@
 ridescope_gtest(test_engine_impact_classifiers SANITIZE
   SOURCES test_decision_tree.cpp test_cross_validation.cpp test_classifiers.cpp
   LIBS ridescope::engine ${RIDESCOPE_LIBSVM})
+# Acceptance against scikit-learn's classifiers (tests/data/impact, make_reference.py).
+ridescope_gtest(test_engine_impact_reference SANITIZE SOURCES test_reference.cpp LIBS ridescope::engine)
+# ... and those files are what the script writes (runs Debian's python3 with python3-sklearn).
+find_program(RIDESCOPE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(RIDESCOPE_PYTHON3 python3)
+ridescope_gtest(test_engine_impact_reference_script SOURCES test_reference_script.cpp LIBS ridescope::engine)
+target_compile_definitions(test_engine_impact_reference_script PRIVATE
+  RIDESCOPE_PYTHON3="$<$<BOOL:${RIDESCOPE_PYTHON3}>:${RIDESCOPE_PYTHON3}>")
 # predict() allocates nothing: the binary counts every operator new.
 ridescope_gtest(test_engine_impact_no_allocation SANITIZE SOURCES test_no_allocation.cpp LIBS ridescope::engine)
