@@ -44,6 +44,8 @@ add_library(ridescope_engine
   src/impact/logistic_regression.cpp
   src/impact/knn.cpp
   src/impact/svm.cpp
+  src/impact/impact_features.cpp
+  src/impact/impact_detector.cpp
 )
 add_library(ridescope::engine ALIAS ridescope_engine)
 target_include_directories(ridescope_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,3 +12,8 @@ target_compile_definitions(test_engine_impact_reference_script PRIVATE
   RIDESCOPE_PYTHON3="$<$<BOOL:${RIDESCOPE_PYTHON3}>:${RIDESCOPE_PYTHON3}>")
 # predict() allocates nothing: the binary counts every operator new.
 ridescope_gtest(test_engine_impact_no_allocation SANITIZE SOURCES test_no_allocation.cpp LIBS ridescope::engine)
+
+# The impact features and detector of section 4.5 (eq. 4.7, 4.8), online.
+ridescope_gtest(test_engine_impact_detector SANITIZE
+  SOURCES test_impact_features.cpp test_impact_detector.cpp
+  LIBS ridescope::engine)
