@@ -25,5 +25,5 @@ ridescope_gtest(test_labels_file SANITIZE SOURCES test_labels_file.cpp LIBS ride
 add_dependencies(test_labels_file labels_autosave_child)
 target_compile_definitions(test_labels_file PRIVATE RIDESCOPE_LABELS_CHILD="$<TARGET_FILE:labels_autosave_child>")
 # Impact model files and feature tables (the files of `ridescope train`, `cv`, `predict`).
-ridescope_gtest(test_impact_files SANITIZE SOURCES test_feature_table.cpp
+ridescope_gtest(test_impact_files SANITIZE SOURCES test_impact_model_file.cpp test_feature_table.cpp
   LIBS ridescope::importers)
