@@ -12,10 +12,17 @@
 #include <memory>
 #include <new>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define RIDESCOPE_COUNT_ALLOCATIONS 0  // ASan brings its own operator new
+#else
+#define RIDESCOPE_COUNT_ALLOCATIONS 1
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }
 
+#if RIDESCOPE_COUNT_ALLOCATIONS
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -23,12 +30,14 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace {
 
 using namespace ridescope::impact;
 
 TEST(ClassifierPredict, AllocatesNothing) {
+  if (!RIDESCOPE_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under AddressSanitizer";
   {
     const long before = g_allocations.load();
     auto probe = std::make_unique<int>(1);
