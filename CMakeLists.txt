@@ -45,4 +45,5 @@ if(RIDESCOPE_BUILD_TESTS)
 endif()
 
 # The bundled files, installed beside the executable (importers/resources.h).
-install(DIRECTORY resources/vehicles resources/scenarios resources/validation DESTINATION share/ridescope)
+install(DIRECTORY resources/vehicles resources/scenarios resources/validation resources/models
+        DESTINATION share/ridescope)

@@ -1,5 +1,6 @@
 #include "app/analyze_task.h"
 
+#include "importers/bundled_impact_model.h"
 #include "importers/import_error.h"
 #include "importers/vehicle_file.h"
 
@@ -17,9 +18,11 @@ Ride withEstimates(const Ride& ride, const AnalysisResult& result) {
       // The estimator's on/off flags, the road class and the curve id are held between
       // samples, like the gear.
       const bool flag = e.name == "mass_active" || e.name == "mass_converged" || e.name == "road_class" ||
-                        e.name == "curve_id";
-      out.addChannel(Channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived,
-                             flag ? Interpolation::Step : Interpolation::Linear));
+                        e.name == "curve_id" || e.name == "impact";
+      Channel channel(e.name, e.unit, base, toSamples(e.values), ChannelGroup::Derived,
+                      flag ? Interpolation::Step : Interpolation::Linear);
+      if (e.name == "impact") channel.setCategories({kImpactLabels.begin(), kImpactLabels.end()});
+      out.addChannel(std::move(channel));
     }
   }
   return out;
@@ -36,7 +39,15 @@ bool AnalyzeTask::run(QString& error) {
     options.vehicle = std::move(vehicle.vehicle);
     options.loads = vehicle.tuning;
     options.details = true;  // the views' slope band, mass pauses and force parts
+    // The bundled impact model, as `ridescope analyze` without --model (docs/impacts.md).
+    std::string model_note;
+    try {
+      options.impact_model = bundledImpactModel();
+    } catch (const ImportError& e) {
+      model_note = std::string("impacts not detected: the bundled model cannot be read: ") + e.what();
+    }
     AnalysisResult result = analyzeRide(*input_, options, [this](double fraction) { return setProgress(fraction); });
+    if (!model_note.empty()) result.notes.push_back(model_note);
     notes_ = result.notes;
     if (result.estimates.empty()) {
       error = notes_.empty() ? tr("nothing could be estimated") : QString::fromStdString(notes_.front());

@@ -37,6 +37,7 @@ add_library(ridescope_engine
   src/loads/loads_chain.cpp
   src/validation/loads_validation.cpp
   src/validation/road_validation.cpp
+  src/validation/impact_validation.cpp
   src/impact/classifier.cpp
   src/impact/decision_tree.cpp
   src/impact/discriminant.cpp

@@ -19,6 +19,7 @@ add_library(ridescope_importers
   labels_file.cpp
   impact_model_file.cpp
   feature_table.cpp
+  bundled_impact_model.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

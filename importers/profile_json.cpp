@@ -68,6 +68,19 @@ QJsonObject roughnessJson(const RoughnessSummary& r) {
   return {{QStringLiteral("distance_m"), distance}, {QStringLiteral("segments"), segments}};
 }
 
+// profile.md `impacts`: the detected special events with their standardised features.
+QJsonObject impactsJson(const ImpactsSummary& i) {
+  QJsonArray events;
+  for (const impact::ImpactEvent& e : i.events) {
+    const std::string_view label = impact::label(e.label);
+    events.append(QJsonObject{{QStringLiteral("t_s"), e.t_s},
+                              {QStringLiteral("class"), QString::fromLatin1(label.data(), static_cast<qsizetype>(label.size()))},
+                              {QStringLiteral("x1"), e.x[0]},
+                              {QStringLiteral("x2"), e.x[1]}});
+  }
+  return {{QStringLiteral("events"), events}};
+}
+
 }  // namespace
 
 QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& context) {
@@ -99,6 +112,7 @@ QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& co
   if (result.hilliness) profile.insert(QStringLiteral("hilliness"), hillinessJson(*result.hilliness));
   if (result.curves) profile.insert(QStringLiteral("curves"), curvesJson(*result.curves));
   if (result.roughness) profile.insert(QStringLiteral("roughness"), roughnessJson(*result.roughness));
+  if (result.impacts) profile.insert(QStringLiteral("impacts"), impactsJson(*result.impacts));
   if (result.loads) {
     const LoadsSummary& l = *result.loads;
     QJsonObject damage, rainflow;

@@ -19,9 +19,12 @@ void writeSeriesCsv(QIODevice& out, const AnalysisResult& result) {
   for (const std::string& n : seriesColumns(result)) columns.push_back({n, *result.series.column(n)});
   // road_class is categorical: its values 0 … 7 are written as the class letters A … H, a
   // sample of an unknown window or of no window as an empty cell (profile.md).
+  // impact likewise: 0, 1, 2 as none, mild, severe.
   static const std::vector<std::string> kClassLabels(kRoadClassLabels.begin(), kRoadClassLabels.end());
+  static const std::vector<std::string> kImpacts(kImpactLabels.begin(), kImpactLabels.end());
   for (const EstimatedSeries& e : result.estimates) {
-    columns.push_back({e.name, e.values, e.name == "road_class" ? &kClassLabels : nullptr});
+    columns.push_back({e.name, e.values,
+                       e.name == "road_class" ? &kClassLabels : e.name == "impact" ? &kImpacts : nullptr});
   }
   writeCsvTable(out, result.series.t_s, columns);
 }

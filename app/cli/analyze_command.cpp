@@ -3,6 +3,8 @@
 #include "app/app_info.h"
 #include "app/cli/command.h"
 #include "importers/atomic_file.h"
+#include "importers/bundled_impact_model.h"
+#include "importers/impact_model_file.h"
 #include "importers/profile_json.h"
 #include "importers/ride_loader.h"
 #include "importers/series_csv.h"
@@ -11,6 +13,7 @@
 #include "ridescope/engine/analysis.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 
@@ -18,8 +21,7 @@ namespace ridescope::cli {
 namespace {
 const QStringList kWrittenFormats{QStringLiteral("json"), QStringLiteral("csv")};
 const QStringList kLaterFormats{QStringLiteral("html"), QStringLiteral("pdf")};
-const QStringList kLaterOptions{QStringLiteral("--gps"), QStringLiteral("--gps-offset"), QStringLiteral("--dbc"),
-                                QStringLiteral("--model")};
+const QStringList kLaterOptions{QStringLiteral("--gps"), QStringLiteral("--gps-offset"), QStringLiteral("--dbc")};
 }  // namespace
 
 int analyzeCommand(const Context& ctx) {
@@ -68,6 +70,23 @@ int analyzeCommand(const Context& ctx) {
   } catch (const ImportError& e) {
     return ctx.fail(kExitBadInput, QString::fromStdString(e.what()));
   }
+  // The impact model (section 4.5): --model FILE (bad input when it cannot be read), else the
+  // bundled one (docs/impacts.md; without it the analysis runs on and says so).
+  std::vector<std::string> model_notes;
+  if (a.options.contains(QStringLiteral("--model"))) {
+    try {
+      options.impact_model = std::make_shared<const impact::ImpactModel>(
+          loadImpactModel(QFile::encodeName(a.value(QStringLiteral("--model"))).toStdString()));
+    } catch (const ImportError& e) {
+      return ctx.fail(kExitBadInput, QString::fromStdString(e.what()));
+    }
+  } else {
+    try {
+      options.impact_model = bundledImpactModel();
+    } catch (const ImportError& e) {
+      model_notes.push_back(std::string("impacts not detected: the bundled model cannot be read: ") + e.what());
+    }
+  }
   AnalysisResult result;
   try {
     result = analyzeRide(loaded.ride, options, ctx.progress(QStringLiteral("analysing")));
@@ -79,6 +98,7 @@ int analyzeCommand(const Context& ctx) {
 
   const QString out_dir = a.value(QStringLiteral("--out"));
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
+  result.notes.insert(result.notes.end(), model_notes.begin(), model_notes.end());
   for (const std::string& note : result.notes) ctx.streams.err << "ridescope: note: " << note << '\n';
   const ProfileContext context{softwareVersion(), QString::fromStdString(options.vehicle->name),
                                QString::fromStdString(loaded.ride.metadata.source_sha256),

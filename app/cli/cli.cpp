@@ -22,12 +22,14 @@ QSet<QString> names(std::initializer_list<const char*> list) {
 
 std::vector<Command> makeCommands() {
   return {
-      {"analyze", "ridescope analyze RIDE [--vehicle FILE] --out DIR [--format json,csv] [--json]",
+      {"analyze", "ridescope analyze RIDE [--vehicle FILE] [--model FILE] --out DIR [--format json,csv] [--json]",
        "Runs the full analysis of one ride log and writes DIR/profile.json (the usage profile)\n"
        "and DIR/series.csv (t and the canonical channels on the 100 Hz analysis time base).\n"
        "RIDE is a CSV ride log (channels.md). --vehicle names a vehicle file or preset\n"
-       "(default: reference). --format chooses the outputs (default: all that this\n"
-       "version writes: json,csv).",
+       "(default: reference). --model names the impact model file the special events are\n"
+       "detected with (written by train or validate impacts; default: the bundled model\n"
+       "trained on the simulated obstacles of Table 4.2). --format chooses the outputs\n"
+       "(default: all that this version writes: json,csv).",
        {names({"--out", "--format", "--gps", "--gps-offset", "--dbc", "--vehicle", "--model"}), {}},
        analyzeCommand},
       {"convert", "ridescope convert FILE --out FILE.csv|.mat|.rsp", "", {}, {}},
@@ -49,8 +51,10 @@ std::vector<Command> makeCommands() {
        "the mountain ride (Figure 2.10), the mass with a passenger getting on (Figure 2.11) and\n"
        "the pseudo-damage ratios of Table 2.2. road: the ISO 8608 classes of the A-H test track\n"
        "ridden by the linear model of eq. 3.15 (Table 3.5), the fourteen curves of Table 3.4 and\n"
-       "h_p / h_n of the mountain ride. impacts is not in this version; all (the default) runs\n"
-       "loads and road and names what it skipped.\n"
+       "h_p / h_n of the mountain ride. impacts: the obstacles of Table 4.2 with service rides and\n"
+       "manoeuvres, the decision tree's 5-fold confusion matrix (Table 4.5) and every classifier's\n"
+       "accuracy (Table 4.4); it also writes DIR/impact_model.json, the tree trained on the whole\n"
+       "set (the bundled default model is that file). all (the default) runs all three.\n"
        "Exit status 0 when every acceptance is met, 1 when one is not (the tables and the\n"
        "file are written all the same).",
        {names({"--out"}), {}},

@@ -4,26 +4,31 @@
 //
 // loads: Figures 2.9-2.11 and Table 2.2 (validation/loads_validation.h). road: Table 3.5 on
 // the linear model's A-H track, the Table 3.4 curves and the mountain ride's hilliness
-// (validation/road_validation.h).
+// (validation/road_validation.h). impacts: the Table 4.2 obstacles, service rides and
+// manoeuvres, Table 4.5's confusion matrix of the decision tree and Table 4.4's accuracies
+// (validation/impact_validation.h); also writes DIR/impact_model.json, the tree trained on
+// the whole set (the bundled resources/models/impact_default.json is such a file).
 //
 // Exit status: 0 when every acceptance is met; 1 when one is not (the tables and the file
-// are written all the same: they are the result); 2 for a usage error and for `impacts`,
-// which this version does not have; 3 when a shipped ride or the vehicle cannot be read.
-// `all` runs what this version has (loads and road) and names what it skipped.
+// are written all the same: they are the result); 2 for a usage error; 3 when a shipped
+// ride or the vehicle cannot be read. `all` runs loads, road and impacts.
 
 #include "app/app_info.h"
 #include "app/cli/command.h"
 #include "importers/atomic_file.h"
+#include "importers/bundled_impact_model.h"
 #include "importers/simulation_files.h"
 #include "importers/tuning_file.h"
 #include "importers/validation_scenarios.h"
 #include "importers/vehicle_file.h"
 #include "ridescope/engine/sim/simulation.h"
+#include "ridescope/engine/validation/impact_validation.h"
 #include "ridescope/engine/validation/loads_validation.h"
 #include "ridescope/engine/validation/road_validation.h"
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -416,22 +421,215 @@ QJsonObject roadJson(const RoadResult& r) {
       {QStringLiteral("hilliness"), hills}};
 }
 
+// ---- impacts (chapter 4) ----
+
+QString percent(double share, int decimals = 1) { return fixed(100.0 * share, decimals); }
+
+QString className(impact::ImpactClass c) { return QString::fromUtf8(impact::label(c).data(), static_cast<qsizetype>(impact::label(c).size())); }
+
+QString obstaclesText(const ImpactValidation& v) {
+  QList<QStringList> rows;
+  for (const ObstacleOutcome& o : v.obstacles) {
+    rows << QStringList{QStringLiteral("#%1 %2").arg(o.row.number).arg(QString::fromUtf8(o.row.description)),
+                        QString::number(o.crossings),
+                        QStringLiteral("%1-%2").arg(fixed(o.v_min_mps, 1), fixed(o.v_max_mps, 1)),
+                        QString::number(o.labels[0]), QString::number(o.labels[1]), QString::number(o.labels[2]),
+                        QStringLiteral("%1 / %2").arg(o.row.thesis_mild).arg(o.row.thesis_severe)};
+  }
+  return QStringLiteral("Table 4.2, the obstacles as ridden: crossings, speeds and the simulator's judgement "
+                        "(docs/simulator.md; the thesis' rider judged mild / severe)\n") +
+         table({QStringLiteral("obstacle"), QStringLiteral("runs"), QStringLiteral("v m/s"), QStringLiteral("none"),
+                QStringLiteral("mild"), QStringLiteral("severe"), QStringLiteral("thesis")},
+               rows);
+}
+
+// Table 4.5's layout: rows the predicted class, columns the actual one. Table 4.5 heads its
+// last column TPR and its last row PPV; by the definitions of its text (classifier.h) the
+// row shares are the PPV and the column shares the TPR, and they are named so here.
+QString confusionText(const impact::CrossValidationResult& cv) {
+  const impact::ConfusionMatrix& m = cv.confusion;
+  QStringList header{QStringLiteral("predicted \\ actual")};
+  for (int c = 0; c < impact::kImpactClassCount; ++c) header << className(static_cast<impact::ImpactClass>(c));
+  header << QStringLiteral("PPV %");
+  QList<QStringList> rows;
+  for (int p = 0; p < impact::kImpactClassCount; ++p) {
+    const auto pc = static_cast<impact::ImpactClass>(p);
+    QStringList row{className(pc)};
+    for (int a = 0; a < impact::kImpactClassCount; ++a) {
+      row << QString::number(m.counts[static_cast<std::size_t>(a)][static_cast<std::size_t>(p)]);
+    }
+    row << percent(m.ppv(pc));
+    rows << row;
+  }
+  QStringList tpr{QStringLiteral("TPR %")};
+  for (int a = 0; a < impact::kImpactClassCount; ++a) tpr << percent(m.tpr(static_cast<impact::ImpactClass>(a)));
+  tpr << percent(m.accuracy(), 2);
+  rows << tpr;
+  return QStringLiteral("Table 4.5, the decision tree after %1-fold stratified cross-validation (rows: predicted "
+                        "class, columns: actual class, as Table 4.5; TPR = found / actual, PPV = right / "
+                        "predicted; the corner is the accuracy; acceptance: at least %2 % with every severe "
+                        "event found)\n")
+             .arg(cv.folds)
+             .arg(100.0 * kImpactAccuracy) +
+         table(header, rows);
+}
+
+QString classifiersText(const ImpactValidation& v) {
+  double fastest = 0.0;
+  for (const ClassifierAccuracy& c : v.classifiers) {
+    if (c.available && c.predict_ns > 0.0 && (fastest == 0.0 || c.predict_ns < fastest)) fastest = c.predict_ns;
+  }
+  QList<QStringList> rows;
+  int no = 0;
+  for (const ClassifierAccuracy& c : v.classifiers) {
+    const QString name = QString::fromUtf8(impact::displayName(c.kind).data(),
+                                           static_cast<qsizetype>(impact::displayName(c.kind).size()));
+    rows << QStringList{QStringLiteral("#%1 %2").arg(++no).arg(name), percent(c.thesis_accuracy, 2),
+                        c.available ? percent(c.accuracy, 2) : QStringLiteral("-"),
+                        c.available && fastest > 0.0 ? fixed(c.predict_ns / fastest, 1) : QStringLiteral("-"),
+                        c.available ? fixed(c.predict_ns, 0) : QString::fromStdString(c.note)};
+  }
+  return QStringLiteral("Table 4.4, %1-fold accuracy of every classifier on the same set (speed: the mean time of "
+                        "one prediction relative to the fastest)\n")
+             .arg(kImpactFolds) +
+         table({QStringLiteral("classifier"), QStringLiteral("thesis %"), QStringLiteral("accuracy %"),
+                QStringLiteral("speed"), QStringLiteral("ns")},
+               rows);
+}
+
+QString treeText(const ImpactValidation& v) {
+  QStringList lines{QStringLiteral("Figure 4.14, the decision tree trained on the whole set (thresholds on the "
+                                   "standardised features, the raw value in brackets; Figure 4.14: x2 < 2.21, "
+                                   "x1 < 3.11, x1 < 9.32)")};
+  if (!v.model.classifier) return lines.join(QLatin1Char('\n'));
+  const std::vector<TreeNode> nodes = treeNodes(v.model.classifier->parameters(), v.standardisation);
+  // Depth first from the root, as Figure 4.14 reads.
+  std::function<void(int)> print = [&](int i) {
+    const TreeNode& n = nodes[static_cast<std::size_t>(i)];
+    const QString indent(2 * n.depth, QLatin1Char(' '));
+    if (n.leaf) {
+      lines << indent + className(n.label);
+      return;
+    }
+    const QString var = n.feature == 0 ? QStringLiteral("x1") : QStringLiteral("x2");
+    const QString raw = n.feature == 0 ? QStringLiteral("alpha_pp %1 rad/s^2").arg(fixed(n.threshold_raw, 1))
+                                       : QStringLiteral("sdot_pp %1 m/s").arg(fixed(n.threshold_raw, 3));
+    lines << indent + QStringLiteral("%1 < %2 (%3):").arg(var, fixed(n.threshold, 2), raw);
+    print(n.left);
+    lines << indent + QStringLiteral("%1 >= %2:").arg(var, fixed(n.threshold, 2));
+    print(n.right);
+  };
+  if (!nodes.empty()) print(0);
+  lines << QStringLiteral("standardisation (eq. 4.8): mean alpha_pp %1 rad/s^2, sdot_pp %2 m/s; standard deviation "
+                          "%3 rad/s^2, %4 m/s; training set %5 service, %6 mild, %7 severe")
+               .arg(fixed(v.standardisation.mean[0], 2), fixed(v.standardisation.mean[1], 4),
+                    fixed(v.standardisation.stddev[0], 2), fixed(v.standardisation.stddev[1], 4))
+               .arg(v.counts[0])
+               .arg(v.counts[1])
+               .arg(v.counts[2]);
+  return lines.join(QLatin1Char('\n'));
+}
+
+QJsonArray classJsonArray(const std::array<double, impact::kImpactClassCount>& values) {
+  QJsonArray a;
+  for (double x : values) a.append(number(x));
+  return a;
+}
+
+QJsonObject impactsJson(const ImpactValidation& v) {
+  QJsonArray obstacles, classifiers, matrix, nodes;
+  for (const ObstacleOutcome& o : v.obstacles) {
+    obstacles.append(QJsonObject{{QStringLiteral("number"), o.row.number},
+                                 {QStringLiteral("obstacle"), QString::fromUtf8(o.row.description)},
+                                 {QStringLiteral("crossings"), o.crossings},
+                                 {QStringLiteral("v_min_mps"), number(o.v_min_mps)},
+                                 {QStringLiteral("v_max_mps"), number(o.v_max_mps)},
+                                 {QStringLiteral("none"), o.labels[0]},
+                                 {QStringLiteral("mild"), o.labels[1]},
+                                 {QStringLiteral("severe"), o.labels[2]},
+                                 {QStringLiteral("thesis_mild"), o.row.thesis_mild},
+                                 {QStringLiteral("thesis_severe"), o.row.thesis_severe}});
+  }
+  for (const ClassifierAccuracy& c : v.classifiers) {
+    QJsonObject o{{QStringLiteral("classifier"), QString::fromUtf8(impact::name(c.kind).data(),
+                                                                   static_cast<qsizetype>(impact::name(c.kind).size()))},
+                  {QStringLiteral("available"), c.available},
+                  {QStringLiteral("thesis_accuracy"), number(c.thesis_accuracy)}};
+    if (c.available) {
+      o.insert(QStringLiteral("accuracy"), number(c.accuracy));
+      o.insert(QStringLiteral("predict_ns"), number(c.predict_ns));
+    } else {
+      o.insert(QStringLiteral("note"), QString::fromStdString(c.note));
+    }
+    classifiers.append(o);
+  }
+  const impact::ConfusionMatrix& m = v.tree.confusion;
+  for (const auto& row : m.counts) {
+    QJsonArray cells;
+    for (std::size_t n : row) cells.append(static_cast<qint64>(n));
+    matrix.append(cells);
+  }
+  std::array<double, impact::kImpactClassCount> tpr{}, ppv{};
+  for (int c = 0; c < impact::kImpactClassCount; ++c) {
+    tpr[static_cast<std::size_t>(c)] = m.tpr(static_cast<impact::ImpactClass>(c));
+    ppv[static_cast<std::size_t>(c)] = m.ppv(static_cast<impact::ImpactClass>(c));
+  }
+  if (v.model.classifier) {
+    for (const TreeNode& n : treeNodes(v.model.classifier->parameters(), v.standardisation)) {
+      QJsonObject o{{QStringLiteral("depth"), n.depth}};
+      if (n.leaf) {
+        o.insert(QStringLiteral("class"), className(n.label));
+      } else {
+        o.insert(QStringLiteral("feature"), n.feature == 0 ? QStringLiteral("x1") : QStringLiteral("x2"));
+        o.insert(QStringLiteral("threshold"), number(n.threshold));
+        o.insert(QStringLiteral("threshold_raw"), number(n.threshold_raw));
+        o.insert(QStringLiteral("left"), n.left);
+        o.insert(QStringLiteral("right"), n.right);
+      }
+      nodes.append(o);
+    }
+  }
+  QJsonArray labels;
+  for (std::string_view l : impact::kImpactClassLabels) labels.append(QString::fromUtf8(l.data(), static_cast<qsizetype>(l.size())));
+  return QJsonObject{
+      {QStringLiteral("passed"), v.passed()},
+      {QStringLiteral("acceptance"), QJsonObject{{QStringLiteral("tree_accuracy"), kImpactAccuracy},
+                                                 {QStringLiteral("severe_tpr"), 1.0},
+                                                 {QStringLiteral("folds"), kImpactFolds}}},
+      {QStringLiteral("obstacles"), obstacles},
+      {QStringLiteral("training_set"),
+       QJsonObject{{QStringLiteral("service"), static_cast<qint64>(v.counts[0])},
+                   {QStringLiteral("mild"), static_cast<qint64>(v.counts[1])},
+                   {QStringLiteral("severe"), static_cast<qint64>(v.counts[2])},
+                   {QStringLiteral("mean"), QJsonArray{v.standardisation.mean[0], v.standardisation.mean[1]}},
+                   {QStringLiteral("stddev"), QJsonArray{v.standardisation.stddev[0], v.standardisation.stddev[1]}}}},
+      {QStringLiteral("tree"), QJsonObject{{QStringLiteral("labels"), labels},
+                                           {QStringLiteral("matrix_actual_by_predicted"), matrix},
+                                           {QStringLiteral("accuracy"), number(m.accuracy())},
+                                           {QStringLiteral("tpr"), classJsonArray(tpr)},
+                                           {QStringLiteral("ppv"), classJsonArray(ppv)},
+                                           {QStringLiteral("nodes"), nodes}}},
+      {QStringLiteral("classifiers"), classifiers},
+      {QStringLiteral("rides"), v.rides},
+      {QStringLiteral("simulated_s"), v.simulated_s}};
+}
+
 }  // namespace
 
 int validateCommand(const Context& ctx) {
   const Arguments& a = ctx.args;
   if (a.positionals.size() > 1) return ctx.fail(kExitUsage, QStringLiteral("validate: give at most one of loads, road, impacts, all"));
   const QString what = a.positionals.value(0, QStringLiteral("all"));
-  if (what == QLatin1String("impacts")) {
-    return ctx.fail(kExitUsage, QStringLiteral("validate: '%1' is not available in this version").arg(what));
-  }
-  if (what != QLatin1String("loads") && what != QLatin1String("road") && what != QLatin1String("all")) {
+  if (what != QLatin1String("loads") && what != QLatin1String("road") && what != QLatin1String("impacts") &&
+      what != QLatin1String("all")) {
     return ctx.fail(kExitUsage, QStringLiteral("validate: unknown validation '%1' (loads, road, impacts or all)").arg(what));
   }
   if (!a.options.contains(QStringLiteral("--out"))) return ctx.fail(kExitUsage, QStringLiteral("validate: --out DIR is required"));
-  const bool run_loads = what != QLatin1String("road");
-  const bool run_road = what != QLatin1String("loads");
-  const QStringList skipped = what == QLatin1String("all") ? QStringList{QStringLiteral("impacts")} : QStringList{};
+  const bool all = what == QLatin1String("all");
+  const bool run_loads = all || what == QLatin1String("loads");
+  const bool run_road = all || what == QLatin1String("road");
+  const bool run_impacts = all || what == QLatin1String("impacts");
+  const QStringList skipped;
 
   VehicleFile vehicle;
   std::vector<LoadsScenario> scenarios;
@@ -452,20 +650,32 @@ int validateCommand(const Context& ctx) {
   clock.start();
   LoadsValidation result;
   RoadResult road;
+  ImpactValidation impacts;
   try {
     const auto progress = ctx.progress(QStringLiteral("validating"));
-    const double loads_share = run_loads && run_road ? 0.5 : 1.0;
+    // Shares of the progress: loads and road about equal, impacts a tenth of them.
+    const double w_loads = run_loads ? 1.0 : 0.0, w_road = run_road ? 1.0 : 0.0, w_impacts = run_impacts ? 0.2 : 0.0;
+    const double total = w_loads + w_road + w_impacts;
+    auto part = [&progress, total](double from, double weight) {
+      return [&progress, from, weight, total](double f) { return progress((from + weight * f) / total); };
+    };
     if (run_loads) {
-      result = validateLoads(scenarios, vehicle.vehicle, vehicle.tuning, addGpsChannels, threads,
-                             [&progress, loads_share](double f) { return progress(loads_share * f); });
+      result = validateLoads(scenarios, vehicle.vehicle, vehicle.tuning, addGpsChannels, threads, part(0.0, w_loads));
     }
     if (run_road) {
       if (ctx.interrupted.load()) throw sim::SimulationCanceled();
-      const double from = run_loads ? loads_share : 0.0;
-      road = validateRoad(vehicle, curvy.front(), hilly,
-                          [&progress, from](double f) { return progress(from + (1.0 - from) * f); });
+      road = validateRoad(vehicle, curvy.front(), hilly, part(w_loads, w_road));
       if (ctx.interrupted.load()) throw sim::SimulationCanceled();
     }
+    if (run_impacts) {
+      if (ctx.interrupted.load()) throw sim::SimulationCanceled();
+      const ImpactSet set = simulateImpactSet(impactScenarios(), vehicle.vehicle, {}, threads,
+                                              part(w_loads + w_road, 0.7 * w_impacts));
+      impacts = validateImpacts(set, {}, part(w_loads + w_road + 0.7 * w_impacts, 0.3 * w_impacts));
+      if (ctx.interrupted.load()) throw sim::SimulationCanceled();
+    }
+  } catch (const impact::CrossValidationCanceled&) {
+    return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
   } catch (const sim::SimulationCanceled&) {
     return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
   } catch (const sim::ScenarioError& e) {
@@ -473,13 +683,15 @@ int validateCommand(const Context& ctx) {
                                        .arg(QString::fromStdString(e.fault().key), QString::fromStdString(e.fault().problem)));
   }
   const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
-  const bool passed = (!run_loads || result.passed()) && (!run_road || road.passed());
-  const int rides = static_cast<int>(scenarios.size()) + (run_road ? road.rides : 0);
-  const double simulated_s = result.simulated_s + road.simulated_s;
+  const bool passed = (!run_loads || result.passed()) && (!run_road || road.passed()) &&
+                      (!run_impacts || impacts.passed());
+  const int rides = static_cast<int>(scenarios.size()) + (run_road ? road.rides : 0) + (run_impacts ? impacts.rides : 0);
+  const double simulated_s = result.simulated_s + road.simulated_s + (run_impacts ? impacts.simulated_s : 0.0);
 
   QJsonObject validations;
   if (run_loads) validations.insert(QStringLiteral("loads"), loadsJson(result));
   if (run_road) validations.insert(QStringLiteral("road"), roadJson(road));
+  if (run_impacts) validations.insert(QStringLiteral("impacts"), impactsJson(impacts));
   QJsonObject document{
       {QStringLiteral("schema"), QStringLiteral("ridescope.validation/1")},
       {QStringLiteral("software"), QJsonObject{{QStringLiteral("version"), softwareVersion()},
@@ -495,8 +707,13 @@ int validateCommand(const Context& ctx) {
   const QString out_dir = a.value(QStringLiteral("--out"));
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
   const QString path = QDir(out_dir).filePath(QStringLiteral("validation.json"));
+  const QString model_path = QDir(out_dir).filePath(QStringLiteral("impact_model.json"));
   try {
     writeFileAtomically(path, QJsonDocument(document).toJson(QJsonDocument::Indented));
+    if (run_impacts) {
+      saveImpactModelFile(QFile::encodeName(model_path).toStdString(), impacts.model,
+                          validationTrainingSummary(impacts));
+    }
   } catch (const WriteError& e) {
     return ctx.fail(kExitFailure, QString::fromStdString(e.what()));
   }
@@ -504,6 +721,10 @@ int validateCommand(const Context& ctx) {
   QStringList text;
   if (run_loads) text << plateauText(result) << elevationText(result) << massText(result) << damageText(result);
   if (run_road) text << confusionText(road) << curvesText(road) << hillinessText(road);
+  if (run_impacts) {
+    text << obstaclesText(impacts) << confusionText(impacts.tree) << classifiersText(impacts) << treeText(impacts)
+         << QStringLiteral("impacts: %1").arg(verdict(impacts.passed()));
+  }
   QString summary = QStringLiteral("%1 simulated rides (%2 min of riding) with the vehicle '%3', %4 threads: %5 s. %6")
                         .arg(rides)
                         .arg(fixed(simulated_s / 60.0, 1), QString::fromStdString(vehicle.vehicle.name))
@@ -511,10 +732,11 @@ int validateCommand(const Context& ctx) {
                         .arg(fixed(seconds, 1),
                              passed ? QStringLiteral("Every acceptance is met.")
                                     : QStringLiteral("Some acceptance is not met (FAIL above)."));
-  if (!skipped.isEmpty()) summary += QStringLiteral("\nskipped, not in this version: %1").arg(skipped.join(QStringLiteral(", ")));
   text << summary << QStringLiteral("wrote %1").arg(path);
+  if (run_impacts) text << QStringLiteral("wrote %1").arg(model_path);
   QJsonObject printed = document;
   printed.insert(QStringLiteral("output"), path);
+  if (run_impacts) printed.insert(QStringLiteral("model"), model_path);
   ctx.result(printed, text.join(QStringLiteral("\n\n")));
   return passed ? kExitOk : kExitFailure;
 }

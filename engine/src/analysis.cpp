@@ -128,6 +128,57 @@ class RoadPass {
   std::vector<RoughnessSummary::WindowPoints> points_;  // with details, per window
 };
 
+// The impact detection of section 4.5, in the same per-sample pass: the online detector on
+// omega_ft and s_ft (a NaN invalidates the windows holding it), every classified window
+// kept with details.
+class ImpactPass {
+ public:
+  ImpactPass(AnalysisResult& result, const AnalysisOptions& options) : result_(result), details_(options.details) {
+    if (!options.impact_model) return;  // no model: nothing to detect with
+    omega_ = result.series.column("omega_ft");
+    s_ft_ = result.series.column("s_ft");
+    std::vector<std::string> missing;
+    if (!omega_) missing.emplace_back("omega_ft");
+    if (!s_ft_) missing.emplace_back("s_ft");
+    if (!missing.empty()) {
+      result.notes.push_back("impacts not detected: missing channel(s) " + joined(missing));
+      return;
+    }
+    detector_.emplace(*options.impact_model, result.series.rate_hz);
+  }
+
+  void step(std::size_t k) {
+    if (!detector_) return;
+    auto w = detector_->step(result_.series.t_s[k], (*omega_)[k], (*s_ft_)[k]);
+    if (w && details_) windows_.push_back(*w);
+  }
+
+  void finish() {
+    if (!detector_) return;
+    detector_->finish();
+    ImpactsSummary summary{detector_->events(), std::move(windows_)};
+    const std::vector<double>& t = result_.series.t_s;
+    std::vector<double> impact(t.size(), 0.0);
+    for (const impact::ImpactEvent& e : summary.events) {
+      auto k = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), e.core_start_s) - t.begin());
+      for (; k < t.size() && t[k] <= e.core_end_s; ++k) impact[k] = static_cast<double>(e.label);
+    }
+    result_.impacts = std::move(summary);
+    // profile.md's column order: road_class, impact, curve_id.
+    auto& est = result_.estimates;
+    const auto curve_id = std::find_if(est.begin(), est.end(), [](const EstimatedSeries& e) { return e.name == "curve_id"; });
+    est.insert(curve_id, EstimatedSeries{"impact", "", std::move(impact)});
+  }
+
+ private:
+  AnalysisResult& result_;
+  bool details_ = false;
+  const std::vector<double>* omega_ = nullptr;
+  const std::vector<double>* s_ft_ = nullptr;
+  std::optional<impact::ImpactDetector> detector_;
+  std::vector<impact::ImpactWindowResult> windows_;
+};
+
 // The onboard channels of kLoadsChannels the ride lacks.
 std::vector<std::string> missingLoadsChannels(const SampledRide& series) {
   std::vector<std::string> missing;
@@ -141,7 +192,7 @@ std::vector<std::string> missingLoadsChannels(const SampledRide& series) {
 // loads_chain.h fed sample by sample, its delayed wheel forces put back on the input time
 // base (profile.md: estimates aligned to the input samples).
 void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, const loads::LoadsConfig& config,
-                   bool details, RoadPass& road, const AnalysisProgress& progress) {
+                   bool details, RoadPass& road, ImpactPass& impacts, const AnalysisProgress& progress) {
   const SampledRide& series = result.series;
   std::array<const std::vector<double>*, kLoadsChannels.size()> in{};
   std::vector<std::string> missing;
@@ -256,6 +307,7 @@ void estimateLoads(AnalysisResult& result, const VehicleParameters& vehicle, con
     }
     if (out.forces) store(*out.forces);
     road.step(k, slope[k]);
+    impacts.step(k);
     if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
       throw AnalysisCanceled();
     }
@@ -322,8 +374,9 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
   const std::vector<std::string> missing_loads = missingLoadsChannels(result.series);
   const bool loads = options.vehicle && missing_loads.empty();
   RoadPass road(result, options, loads);
+  ImpactPass impacts(result, options);
   if (loads) {
-    estimateLoads(result, *options.vehicle, options.loads, options.details, road, progress);
+    estimateLoads(result, *options.vehicle, options.loads, options.details, road, impacts, progress);
   } else {
     if (options.vehicle) {
       result.notes.push_back("mass, slope and wheel forces not estimated: missing channel(s) " + joined(missing_loads));
@@ -331,12 +384,14 @@ AnalysisResult analyzeRide(const Ride& ride, const AnalysisOptions& options, con
     const std::size_t n = result.series.size();
     for (std::size_t k = 0; k < n; ++k) {
       road.step(k, kNaN);
+      impacts.step(k);
       if (progress && k % 100000 == 0 && !progress(0.5 + 0.5 * static_cast<double>(k) / static_cast<double>(n))) {
         throw AnalysisCanceled();
       }
     }
   }
   road.finish();
+  impacts.finish();
   if (progress && !progress(1.0)) throw AnalysisCanceled();
   return result;
 }

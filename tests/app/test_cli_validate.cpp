@@ -26,17 +26,49 @@ using ValidateRun = ridescope::test::CommandRun;
 ValidateRun run(const QStringList& args) { return ridescope::test::runRidescope(args, 600'000); }
 
 
-TEST(Validate, ImpactsAreNotInThisVersion) {
+TEST(Validate, UnknownValidationsAndAMissingOutAreUsageErrors) {
   QTemporaryDir out;
-  for (const char* what : {"impacts"}) {
-    const ValidateRun r = run({QStringLiteral("validate"), QLatin1String(what), QStringLiteral("--out"), out.path()});
-    EXPECT_EQ(r.status, 2) << what;
-    EXPECT_TRUE(r.err.contains(QStringLiteral("'%1' is not available in this version").arg(QLatin1String(what))))
-        << r.err.toStdString();
-  }
   EXPECT_EQ(run({QStringLiteral("validate"), QStringLiteral("bridges"), QStringLiteral("--out"), out.path()}).status, 2);
   EXPECT_EQ(run({QStringLiteral("validate"), QStringLiteral("loads")}).status, 2);  // no --out
+  EXPECT_EQ(run({QStringLiteral("validate"), QStringLiteral("impacts")}).status, 2);
   EXPECT_TRUE(QDir(out.path()).isEmpty());
+}
+
+// `validate impacts`: Table 4.2 as ridden, Table 4.5 and Table 4.4 printed, validation.json
+// with the impacts part only, and DIR/impact_model.json, which is the bundled default model
+// (tests/validation checks that retraining reproduces it; here the command writes it).
+TEST(Validate, ImpactsPrintsTheTablesAndWritesTheBundledModel) {
+  QTemporaryDir out;
+  const ValidateRun r = run({QStringLiteral("validate"), QStringLiteral("impacts"), QStringLiteral("--out"), out.path()});
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err.toStdString();
+  for (const char* s : {"Table 4.2", "Table 4.5", "Table 4.4", "Figure 4.14", "Railway crossing angular", "Kerb",
+                        "SVM (Gaussian)", "PPV %", "TPR %"}) {
+    EXPECT_TRUE(r.out.contains(QLatin1String(s))) << s;
+  }
+  const QJsonObject doc = readJson(out.filePath(QStringLiteral("validation.json")));
+  const QJsonObject validations = doc[QStringLiteral("validations")].toObject();
+  EXPECT_EQ(validations.keys(), QStringList{QStringLiteral("impacts")});
+  const QJsonObject impacts = validations[QStringLiteral("impacts")].toObject();
+  EXPECT_EQ(r.status, impacts[QStringLiteral("passed")].toBool() ? 0 : 1);
+  EXPECT_EQ(impacts[QStringLiteral("obstacles")].toArray().size(), 6);
+  EXPECT_EQ(impacts[QStringLiteral("classifiers")].toArray().size(), 9);
+  const QJsonObject tree = impacts[QStringLiteral("tree")].toObject();
+  const QJsonArray matrix = tree[QStringLiteral("matrix_actual_by_predicted")].toArray();
+  ASSERT_EQ(matrix.size(), 3);
+  // 46 mild and 6 severe crossings (Table 4.2), each one window; rows are the actual class.
+  double mild = 0, severe = 0;
+  for (const QJsonValue& v : matrix[1].toArray()) mild += v.toDouble();
+  for (const QJsonValue& v : matrix[2].toArray()) severe += v.toDouble();
+  EXPECT_EQ(mild, 46);
+  EXPECT_EQ(severe, 6);
+  EXPECT_EQ(tree[QStringLiteral("tpr")].toArray()[2].toDouble(), matrix[2].toArray()[2].toDouble() / severe);
+
+  const QJsonObject model = readJson(out.filePath(QStringLiteral("impact_model.json")));
+  EXPECT_EQ(model[QStringLiteral("format")].toString(), QStringLiteral("ridescope-impact-model"));
+  const QJsonObject bundled = readJson(QStringLiteral(RIDESCOPE_SOURCE_DIR "/resources/models/impact_default.json"));
+  EXPECT_EQ(model, bundled) << "the bundled model is not what `validate impacts` trains (docs/impacts.md)";
+  EXPECT_EQ(QDir(out.path()).entryList(QDir::Files),
+            (QStringList{QStringLiteral("impact_model.json"), QStringLiteral("validation.json")}));
 }
 
 TEST(Validate, HelpNamesTheFiguresAndTheExitStatus) {
@@ -48,19 +80,20 @@ TEST(Validate, HelpNamesTheFiguresAndTheExitStatus) {
   }
 }
 
-// The whole validation, as `validate all` runs it (what this version has: loads and road), checked
+// The whole validation, as `validate all` runs it (loads, road and impacts), checked
 // against the thesis' rides: the plateaus of Figure 2.9 at two speeds, the masses of Figure
 // 2.11, the four components of Table 2.2. Whether each acceptance is met is the
 // estimators' business (tests/validation); here the exit status must agree with it.
-TEST(Validate, AllRunsTheLoadsAndNamesWhatItSkipped) {
+TEST(Validate, AllRunsEveryValidation) {
   QTemporaryDir out;
   const ValidateRun r = run({QStringLiteral("validate"), QStringLiteral("all"), QStringLiteral("--out"), out.path()});
   const QJsonObject doc = readJson(out.filePath(QStringLiteral("validation.json")));
   ASSERT_FALSE(doc.isEmpty()) << r.err.toStdString();
   EXPECT_EQ(r.status, doc[QStringLiteral("passed")].toBool() ? 0 : 1) << r.err.toStdString();
   EXPECT_EQ(doc[QStringLiteral("schema")].toString(), QStringLiteral("ridescope.validation/1"));
-  EXPECT_EQ(doc[QStringLiteral("skipped")].toArray(), (QJsonArray{QStringLiteral("impacts")}));
-  EXPECT_TRUE(r.out.contains(QStringLiteral("skipped, not in this version: impacts")));
+  EXPECT_TRUE(doc[QStringLiteral("skipped")].toArray().isEmpty());
+  EXPECT_EQ(doc[QStringLiteral("validations")].toObject().keys(),
+            (QStringList{QStringLiteral("impacts"), QStringLiteral("loads"), QStringLiteral("road")}));
   // The reference preset, the thesis' BMW R1200GS (resources/vehicles/README.md).
   EXPECT_TRUE(doc[QStringLiteral("software")][QStringLiteral("vehicle")].toString().contains(QStringLiteral("R1200GS")));
   // R_s = 0.01 of section 2.3.1, the tuning the reference file gives.

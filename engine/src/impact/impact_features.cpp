@@ -72,11 +72,13 @@ void ImpactFeatureExtractor::ExtremeQueue::push(std::uint64_t index, double valu
   const std::size_t cap = index_.size();
   // Values the new one dominates can never be the extreme again.
   while (size_ > 0) {
-    const std::size_t back = (head_ + size_ - 1) % cap;
+    std::size_t back = head_ + size_ - 1;
+    if (back >= cap) back -= cap;
     if (maximum_ ? value_[back] > value : value_[back] < value) break;
     --size_;
   }
-  const std::size_t slot = (head_ + size_) % cap;
+  std::size_t slot = head_ + size_;
+  if (slot >= cap) slot -= cap;
   index_[slot] = index;
   value_[slot] = value;
   ++size_;
@@ -84,7 +86,7 @@ void ImpactFeatureExtractor::ExtremeQueue::push(std::uint64_t index, double valu
 
 void ImpactFeatureExtractor::ExtremeQueue::expire(std::uint64_t oldest_kept) {
   while (size_ > 0 && index_[head_] < oldest_kept) {
-    head_ = (head_ + 1) % index_.size();
+    if (++head_ == index_.size()) head_ = 0;
     --size_;
   }
 }
@@ -123,6 +125,7 @@ void ImpactFeatureExtractor::reset() {
   sdot_min_.clear();
   sdot_sum_ = 0.0;
   samples_ = 0;
+  time_pos_ = sdot_pos_ = hop_phase_ = 0;
   last_invalid_ = 0;
   prev_omega_ = prev_s_ = 0.0;
   window_ = FeatureWindow{};
@@ -132,7 +135,11 @@ const FeatureWindow& ImpactFeatureExtractor::window() const { return window_; }
 
 bool ImpactFeatureExtractor::step(double t_s, double omega_ft_radps, double s_ft_m) {
   const std::uint64_t k = samples_++;  // raw sample index
-  time_ring_[k % (n_ + 1)] = t_s;
+  // Ring positions of sample k (k mod N + 1) and of difference k (k mod N), kept by counting:
+  // no division a sample.
+  if (k > 0 && ++time_pos_ == n_ + 1) time_pos_ = 0;
+  if (k > 0 && ++sdot_pos_ == n_) sdot_pos_ = 0;
+  time_ring_[time_pos_] = t_s;
   const double prev_omega = prev_omega_, prev_s = prev_s_;
   prev_omega_ = omega_ft_radps;
   prev_s_ = s_ft_m;
@@ -142,7 +149,7 @@ bool ImpactFeatureExtractor::step(double t_s, double omega_ft_radps, double s_ft
   const double alpha = (omega_ft_radps - prev_omega) / dt_s_;
   const double sdot = (s_ft_m - prev_s) / dt_s_;
   const bool valid = std::isfinite(alpha) && std::isfinite(sdot);
-  const std::size_t slot = k % n_;
+  const std::size_t slot = sdot_pos_;
   sdot_sum_ -= sdot_ring_[slot];  // the difference k − N leaves the window
   sdot_ring_[slot] = valid ? sdot : 0.0;
   if (valid) {
@@ -164,13 +171,15 @@ bool ImpactFeatureExtractor::step(double t_s, double omega_ft_radps, double s_ft
   alpha_min_.expire(first_difference);
   sdot_max_.expire(first_difference);
   sdot_min_.expire(first_difference);
-  if ((k - n_) % hop_ != 0) return false;
+  const bool hop = hop_phase_ == 0;
+  if (++hop_phase_ == hop_) hop_phase_ = 0;
+  if (!hop) return false;
   if (last_invalid_ != 0 && last_invalid_ >= first_difference) return false;  // a NaN inside
 
   FeatureWindow& w = window_;
   w.first_sample = static_cast<std::size_t>(k - n_);
   w.last_sample = static_cast<std::size_t>(k);
-  w.t_start_s = time_ring_[(k - n_) % (n_ + 1)];
+  w.t_start_s = time_ring_[time_pos_ + 1 == n_ + 1 ? 0 : time_pos_ + 1];  // sample k − N
   w.t_end_s = t_s;
   w.raw.alpha_pp_radps2 = alpha_max_.value() - alpha_min_.value();
   w.raw.sdot_pp_mps = sdot_max_.value() - sdot_min_.value();

@@ -20,13 +20,18 @@ constexpr double kStandAtEnd_s = 2.0;       // the ride's last samples stand sti
 
 // Special events of the truth (channels.md `true_event`), a rule on the simulated loads in
 // place of the thesis' rider judgement (section 4.3): an obstacle crossing is
-//   severe  when a suspension reaches its bump stop, or the front tyre force peaks at
-//           kSevereRatio times its static load or more;
-//   mild    when the peak is kMildRatio times the static load or more, or a tyre leaves
-//           the road;
+//   severe  when a suspension reaches its bump stop, or the front suspension runs into its
+//           bump rubber (the last SimExtras::bump_length_m of its travel): the impact uses
+//           up the front wheel's travel, the thesis' "near miss" (section 4.3.3);
+//   mild    when the front tyre force peaks at kMildRatio times its static load or more,
+//           or a tyre leaves the road;
 //   none    otherwise (a service load).
+// Not the tyre force alone for severe: on sharp 3–5 cm edges (rails, potholes) the stiff
+// tyre peaks at 3–7 times the static load while the suspension barely moves, crossings
+// the thesis' rider judged mild (Table 4.2: only the kerb severe). With this rule the
+// simulated crossings of Table 4.2 are judged as the rider judged them: 46 mild, 6
+// severe, the slowest kerb mild (docs/impacts.md).
 constexpr double kMildRatio = 1.8;
-constexpr double kSevereRatio = 3.0;
 constexpr double kBottomMargin_m = 0.002;  // travel this close to the end counts as the stop
 
 // The event window: from the front wheel this far before the obstacle to the rear wheel
@@ -228,9 +233,11 @@ SimulationResult simulate(const Scenario& scenario, const VehicleParameters& veh
         e.bottomed_out = e.bottomed_out || out.travel_ft_m >= extras.travel_max_ft_m - kBottomMargin_m ||
                          out.travel_rr_m >= extras.travel_max_rr_m - kBottomMargin_m;
         e.lifted_off = e.lifted_off || out.Fz_ft_N <= 0.0 || out.Fz_rr_N <= 0.0;
+        e.travel_ft_max_m = std::max(e.travel_ft_max_m, out.travel_ft_m);
         if (out.s_m >= crossing->to_s_m) {
           e.t_end_s = t;
-          e.label = (e.bottomed_out || e.peak_force_ratio >= kSevereRatio) ? "severe"
+          const bool front_rubber = e.travel_ft_max_m >= extras.travel_max_ft_m - extras.bump_length_m;
+          e.label = (e.bottomed_out || front_rubber) ? "severe"
                     : (e.peak_force_ratio >= kMildRatio || e.lifted_off)   ? "mild"
                                                                           : "none";
           result.events.push_back(e);

@@ -3,6 +3,7 @@
 // It carries the ride onto the analysis time base and summarises it; the estimators of the
 // later chapters add their results here, each computed sample by sample.
 
+#include "ridescope/engine/impact/impact_detector.h"
 #include "ridescope/engine/loads/loads_chain.h"
 #include "ridescope/engine/resample.h"
 #include "ridescope/engine/ride.h"
@@ -13,6 +14,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -30,6 +32,9 @@ struct AnalysisOptions {
   loads::LoadsConfig loads;
   // Also fill AnalysisResult::details (the views' estimator internals and force parts).
   bool details = false;
+  // The impact detection of section 4.5 (impact_detector.h) runs with this model when the
+  // ride has omega_ft and s_ft; `ridescope analyze` and the GUI give the bundled one.
+  std::shared_ptr<const impact::ImpactModel> impact_model;
 };
 
 // The onboard channels the customer load estimation reads (Table 2.1, channels.md).
@@ -84,6 +89,14 @@ struct RoughnessSummary {
   std::vector<WindowPoints> points;
 };
 
+// The `impacts` section (section 4.5): the detected special events, in time order; with
+// AnalysisOptions::details every classified window too (the candidates of the labelling
+// tool, each with its features and prediction).
+struct ImpactsSummary {
+  std::vector<impact::ImpactEvent> events;
+  std::vector<impact::ImpactWindowResult> windows;
+};
+
 // An estimated series on the analysis time base (profile.md's series.csv columns).
 struct EstimatedSeries {
   std::string name;
@@ -111,9 +124,13 @@ struct AnalysisResult {
   std::optional<HillinessSummary> hilliness;
   std::optional<CurvesSummary> curves;
   std::optional<RoughnessSummary> roughness;
+  // Section 4.5, when an impact model was given and the ride has omega_ft and s_ft.
+  std::optional<ImpactsSummary> impacts;
   // slope_est, mass_est, FX_ft … FYZ_rr; road_class (road::index of the class of the window
   // a sample lies in, NaN for unknown or no window: a categorical series, see
-  // kRoadClassLabels) and curve_id (0 outside kept curves).
+  // kRoadClassLabels), impact (0 none, 1 mild, 2 severe on the samples of each event's
+  // core span, ImpactEvent::core_start_s … core_end_s: categorical, kImpactLabels) and
+  // curve_id (0 outside kept curves).
   std::vector<EstimatedSeries> estimates;
   const EstimatedSeries* estimate(std::string_view name) const;
   // With AnalysisOptions::details, on the same time base: slope_est_sigma (rad, √ of the
@@ -129,6 +146,9 @@ struct AnalysisResult {
 // The labels of the `road_class` series' values 0 … 7.
 inline constexpr std::array<std::string_view, road::kRoadClassCount> kRoadClassLabels{"A", "B", "C", "D",
                                                                                     "E", "F", "G", "H"};
+
+// The labels of the `impact` series' values 0 … 2 (profile.md: none, mild, severe).
+inline constexpr std::array<std::string_view, 3> kImpactLabels{"none", "mild", "severe"};
 
 // A ride lacking a channel the analysis needs; names every missing channel.
 class MissingChannels : public std::runtime_error {

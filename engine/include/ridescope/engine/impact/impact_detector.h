@@ -127,6 +127,9 @@ class ImpactFeatureExtractor {
   ExtremeQueue alpha_max_, alpha_min_, sdot_max_, sdot_min_;
   double sdot_sum_ = 0.0;           // of the finite differences in the window
   std::size_t samples_ = 0;         // raw samples seen
+  std::size_t time_pos_ = 0;        // samples_ − 1 mod N + 1: the newest sample's slot
+  std::size_t sdot_pos_ = 0;        // samples_ − 1 mod N: the newest difference's slot
+  std::size_t hop_phase_ = 0;       // windows complete since the first, mod the hop
   std::uint64_t last_invalid_ = 0;  // the newest invalid difference (they count from 1; 0: none)
   double prev_omega_ = 0.0, prev_s_ = 0.0;
   FeatureWindow window_;

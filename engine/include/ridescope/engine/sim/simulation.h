@@ -32,6 +32,7 @@ struct TruthEvent {
   double peak_force_ratio = 0.0;  // peak F_z,ft over the static front load
   bool bottomed_out = false;      // a bump stop was hit
   bool lifted_off = false;        // a tyre left the road
+  double travel_ft_max_m = 0.0;   // the front suspension's largest travel at the wheel
   std::string label;              // "none", "mild" or "severe"
 };
 
