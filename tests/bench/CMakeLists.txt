@@ -55,3 +55,8 @@ ridescope_warnings(bench_rainflow)
 add_executable(bench_analysis bench_analysis.cpp)
 target_link_libraries(bench_analysis PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_analysis)
+
+# The online impact detector with the bundled model on simulated rides, per sample and per window.
+add_executable(bench_impact_detector bench_impact_detector.cpp)
+target_link_libraries(bench_impact_detector PRIVATE ridescope::importers benchmark::benchmark)
+ridescope_warnings(bench_impact_detector)
