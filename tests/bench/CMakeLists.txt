@@ -56,6 +56,11 @@ add_executable(bench_analysis bench_analysis.cpp)
 target_link_libraries(bench_analysis PRIVATE ridescope::importers benchmark::benchmark)
 ridescope_warnings(bench_analysis)
 
+# The impact classifiers of Table 4.4: one predict() of each.
+add_executable(bench_impact bench_impact.cpp)
+target_link_libraries(bench_impact PRIVATE ridescope::engine benchmark::benchmark)
+ridescope_warnings(bench_impact)
+
 # The online impact detector with the bundled model on simulated rides, per sample and per window.
 add_executable(bench_impact_detector bench_impact_detector.cpp)
 target_link_libraries(bench_impact_detector PRIVATE ridescope::importers benchmark::benchmark)
