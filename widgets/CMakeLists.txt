@@ -32,4 +32,6 @@ find_package(GeographicLib REQUIRED)
 target_include_directories(ridescope_widgets SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(ridescope_widgets PRIVATE ${GeographicLib_LIBRARIES})
 ridescope_warnings(ridescope_widgets)
+# QCustomPlot's header alone takes longer to parse than most of our files: parse it once.
+target_precompile_headers(ridescope_widgets PRIVATE qcustomplot_include.h <QtWidgets/QWidget> <QString> <vector>)
 ridescope_qt_definitions(ridescope_widgets)

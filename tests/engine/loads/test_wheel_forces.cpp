@@ -592,8 +592,12 @@ TEST(Differentiator, TheBackwardDifferenceIsTheMeanOverTheLastInterval) {
     s.mass_kg = 330;
     s.omega_ft_radps = k >= 150 ? 40.0 : 40.5;
     const PreprocessedSample p = pre.push(s);
-    if (p.index == 149) EXPECT_EQ(p.omega_dot_ft_radps2, 0.0);
-    if (p.index == 150) EXPECT_NEAR(p.omega_dot_ft_radps2, -50.0, 1e-9);
+    if (p.index == 149) {
+      EXPECT_EQ(p.omega_dot_ft_radps2, 0.0);
+    }
+    if (p.index == 150) {
+      EXPECT_NEAR(p.omega_dot_ft_radps2, -50.0, 1e-9);
+    }
   }
 }
 

@@ -60,7 +60,10 @@ inline double jsonNumber(const std::string& text, const std::string& key,
 }
 
 inline std::string sharedPath(const std::string& relative) {
-  return std::string(RIDESCOPE_SHARED_DIR) + "/" + relative;
+  std::string path(RIDESCOPE_SHARED_DIR);
+  path += '/';
+  path += relative;
+  return path;
 }
 
 }  // namespace ridescope::road::test

@@ -1,0 +1,2 @@
+// The program that precompiles the tests' headers (cmake/RidescopeTests.cmake). It holds
+// no test; gtest's main runs nothing.
