@@ -21,3 +21,6 @@ ridescope_gtest(test_engine_impact_no_allocation SANITIZE SOURCES test_no_alloca
 ridescope_gtest(test_engine_impact_detector SANITIZE
   SOURCES test_impact_features.cpp test_impact_detector.cpp
   LIBS ridescope::engine)
+# ... and their step() allocates nothing (the binary counts every operator new; not under ASan).
+ridescope_gtest(test_engine_impact_detector_no_allocation SANITIZE SOURCES test_impact_features_no_allocation.cpp
+  LIBS ridescope::engine)
