@@ -11,6 +11,9 @@ add_library(ridescope_app STATIC
   translations.cpp
   default_layout.cpp
   main_window.cpp
+  labelling_controller.cpp
+  training_task.cpp
+  training_dialog.cpp
   cli/arguments.cpp
   cli/cli.cpp
   cli/analyze_command.cpp

@@ -28,8 +28,12 @@ Ride withEstimates(const Ride& ride, const AnalysisResult& result) {
   return out;
 }
 
-AnalyzeTask::AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle, QObject* parent)
-    : Task(tr("Analysing %1").arg(name), parent), input_(std::move(ride)), vehicle_(std::move(vehicle)) {}
+AnalyzeTask::AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle,
+                         std::shared_ptr<const impact::ImpactModel> impact_model, QObject* parent)
+    : Task(tr("Analysing %1").arg(name), parent),
+      input_(std::move(ride)),
+      vehicle_(std::move(vehicle)),
+      impact_model_(std::move(impact_model)) {}
 
 bool AnalyzeTask::run(QString& error) {
   try {
@@ -42,7 +46,7 @@ bool AnalyzeTask::run(QString& error) {
     // The bundled impact model, as `ridescope analyze` without --model (docs/impacts.md).
     std::string model_note;
     try {
-      options.impact_model = bundledImpactModel();
+      options.impact_model = impact_model_ ? impact_model_ : bundledImpactModel();
     } catch (const ImportError& e) {
       model_note = std::string("impacts not detected: the bundled model cannot be read: ") + e.what();
     }

@@ -14,8 +14,10 @@ namespace ridescope {
 class AnalyzeTask : public Task {
   Q_OBJECT
  public:
-  // `vehicle` is a preset name or a vehicle file (importers/vehicle_file.h).
-  AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle, QObject* parent = nullptr);
+  // `vehicle` is a preset name or a vehicle file (importers/vehicle_file.h); `impact_model`
+  // detects the special events (the bundled model when null).
+  AnalyzeTask(std::shared_ptr<const Ride> ride, QString name, QString vehicle,
+              std::shared_ptr<const impact::ImpactModel> impact_model = nullptr, QObject* parent = nullptr);
 
   std::shared_ptr<const Ride> ride() const { return result_; }
   // The summaries, vehicle and tuning of the analysis (series left out).
@@ -28,6 +30,7 @@ class AnalyzeTask : public Task {
  private:
   std::shared_ptr<const Ride> input_;
   QString vehicle_;
+  std::shared_ptr<const impact::ImpactModel> impact_model_;
   std::shared_ptr<const Ride> result_;
   std::shared_ptr<const RideAnalysis> analysis_;
   std::vector<std::string> notes_;

@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/default_layout.h"
+#include "app/labelling_controller.h"
 #include "app/ride_controller.h"
 #include "app/settings.h"
 #include "importers/resources.h"
@@ -13,6 +14,7 @@
 #include "widgets/plot_area.h"
 #include "widgets/estimator_views.h"
 #include "widgets/hilliness_view.h"
+#include "widgets/labelling_dock.h"
 #include "widgets/plot_layout.h"
 #include "widgets/rainflow_view.h"
 #include "widgets/range_stats_panel.h"
@@ -138,6 +140,17 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::RightDockWidgetArea, bode_dock);
   tabifyDockWidget(rainflow_dock, bode_dock);
   rainflow_dock->raise();
+  // The labelling tool of section 4.5.3 (candidates, labels, review queue), tabbed with the
+  // rainflow view; its controller owns the logic.
+  auto* labels = new LabellingDock(this);
+  auto* labels_dock = new QDockWidget(tr("Labels"), this);
+  labels_dock->setObjectName(QStringLiteral("LabelsDock"));
+  labels_dock->setWidget(labels);
+  addDockWidget(Qt::RightDockWidgetArea, labels_dock);
+  tabifyDockWidget(rainflow_dock, labels_dock);
+  rainflow_dock->raise();
+  labelling_ = new LabellingController(rides_, controller_, plots_, labels, this);
+  connect(labelling_, &LabellingController::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   resizeDocks({rainflow_dock}, {620}, Qt::Horizontal);
   resizeDocks({stats_dock, slope_dock, mass_dock}, {440, 480, 480}, Qt::Horizontal);
   resizeDocks({stats_dock}, {280}, Qt::Vertical);
@@ -201,6 +214,8 @@ void MainWindow::createActions() {
   estimate->setShortcut(Qt::CTRL | Qt::Key_E);
   estimate->setToolTip(tr("Road slope, mass and wheel forces of the active ride (chapter 2), opened as a ride "
                           "with its estimates"));
+
+  labelling_->fillMenu(menuBar()->addMenu(tr("&Labels")));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ridescope"), this, [this] {
@@ -364,6 +379,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   Settings::window_geometry.setValue(saveGeometry());
   Settings::window_state.setValue(saveState());
   controller_->cancelAll();
+  labelling_->saveNow();
   QMainWindow::closeEvent(event);
 }
 

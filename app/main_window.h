@@ -16,6 +16,7 @@ class BodeView;
 class ChannelBrowser;
 class CurveMapView;
 class HillinessView;
+class LabellingController;
 class MassView;
 class PlotArea;
 class RainflowView;
@@ -54,6 +55,8 @@ class MainWindow : public QMainWindow {
   // model's transfer functions (Figure 3.6), tabbed with the slope and the rainflow view.
   HillinessView* hillinessView() const { return hilliness_; }
   BodeView* bodeView() const { return bode_; }
+  // The labelling tool of section 4.5.3: the Labels dock, the label markers and the Labels menu.
+  LabellingController* labellingController() const { return labelling_; }
 
   bool saveLayout(const QString& path, QString* error = nullptr) const;
   bool loadLayout(const QString& path, QString* error = nullptr);
@@ -90,6 +93,7 @@ class MainWindow : public QMainWindow {
   CurveMapView* curve_map_ = nullptr;
   HillinessView* hilliness_ = nullptr;
   BodeView* bode_ = nullptr;
+  LabellingController* labelling_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

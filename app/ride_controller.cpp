@@ -32,10 +32,10 @@ void RideController::openSampleRide() {
   }
 }
 
-void RideController::analyze(int id, const QString& vehicle) {
+void RideController::analyze(int id, const QString& vehicle, std::shared_ptr<const impact::ImpactModel> impact_model) {
   const OpenRide* open = rides_->find(id);
   if (!open) return;
-  auto* task = new AnalyzeTask(open->ride, open->name, vehicle);
+  auto* task = new AnalyzeTask(open->ride, open->name, vehicle, std::move(impact_model));
   run(task, tr("%1 (estimated)").arg(open->name), [task] { return Output{task->ride(), task->analysis()}; });
 }
 

@@ -31,8 +31,10 @@ class RideController : public QObject {
   // The bundled sample ride (importers/resources.h), simulated from its scenario.
   void openSampleRide();
   // Estimates the customer loads of open ride `id` (chapter 2) with `vehicle` in a worker
-  // thread and opens the ride with its estimates as a ride of its own.
-  void analyze(int id, const QString& vehicle = QStringLiteral("reference"));
+  // thread and opens the ride with its estimates as a ride of its own. Special events are
+  // detected with `impact_model` (the bundled model when null).
+  void analyze(int id, const QString& vehicle = QStringLiteral("reference"),
+               std::shared_ptr<const impact::ImpactModel> impact_model = nullptr);
   void cancelAll();
   int running() const { return static_cast<int>(tasks_.size()); }
   RideCollection* rides() const { return rides_; }

@@ -7,6 +7,9 @@ const SettingEntry<QByteArray> Settings::window_state{"window/state", {}};
 const SettingEntry<QStringList> Settings::recent_files{"files/recent", {}};
 const SettingEntry<QString> Settings::last_folder{"files/last_folder", {}};
 const SettingEntry<QString> Settings::language{"ui/language", {}};
+const SettingEntry<QString> Settings::labels_file{"labelling/labels_file", {}};
+const SettingEntry<QString> Settings::label_author{"labelling/author", {}};
+const SettingEntry<double> Settings::label_threshold_z{"labelling/threshold_z", 2.0};
 
 void Settings::addRecentFile(const QString& path) {
   QStringList files = recent_files.value();

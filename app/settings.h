@@ -30,6 +30,11 @@ struct Settings {
   static const SettingEntry<QStringList> recent_files;
   static const SettingEntry<QString> last_folder;
   static const SettingEntry<QString> language;  // "" = the system's, "en", "de"
+  // The labelling tool: the labels file last used, the author of new labels and the
+  // service-load threshold (z-score) of its candidates.
+  static const SettingEntry<QString> labels_file;
+  static const SettingEntry<QString> label_author;
+  static const SettingEntry<double> label_threshold_z;
   static constexpr int kMaxRecentFiles = 10;
 
   // Puts `path` first in the recent files, without duplicates, at most kMaxRecentFiles.

@@ -17,6 +17,7 @@ add_library(ridescope_importers
   simulation_files.cpp
   resources.cpp
   labels_file.cpp
+  label_training.cpp
   impact_model_file.cpp
   feature_table.cpp
   bundled_impact_model.cpp

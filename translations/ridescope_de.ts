@@ -668,6 +668,14 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>Transfer functions</source>
         <translation>Übertragungsfunktionen</translation>
     </message>
+    <message>
+        <source>Labels</source>
+        <translation>Labels</translation>
+    </message>
+    <message>
+        <source>&amp;Labels</source>
+        <translation>&amp;Labels</translation>
+    </message>
 </context>
 <context>
     <name>ridescope::MassView</name>
@@ -1297,6 +1305,617 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>from true slope</source>
         <translation>aus wahrer Steigung</translation>
+    </message>
+</context>
+<context>
+    <name>ImpactClassNames</name>
+    <message>
+        <source>Service load</source>
+        <translation>Betriebslast</translation>
+    </message>
+    <message>
+        <source>Mild event</source>
+        <translation>Leichtes Ereignis</translation>
+    </message>
+    <message>
+        <source>Severe event</source>
+        <translation>Schweres Ereignis</translation>
+    </message>
+    <message>
+        <source>service</source>
+        <translation>Betrieb</translation>
+    </message>
+    <message>
+        <source>mild</source>
+        <translation>leicht</translation>
+    </message>
+    <message>
+        <source>severe</source>
+        <translation>schwer</translation>
+    </message>
+    <message>
+        <source>Service loads</source>
+        <translation>Betriebslasten</translation>
+    </message>
+    <message>
+        <source>Mild special events</source>
+        <translation>Leichte Sonderereignisse</translation>
+    </message>
+    <message>
+        <source>Severe special events</source>
+        <translation>Schwere Sonderereignisse</translation>
+    </message>
+    <message>
+        <source>#1 Logistic regression</source>
+        <translation>#1 Logistische Regression</translation>
+    </message>
+    <message>
+        <source>#2 Decision tree</source>
+        <translation>#2 Entscheidungsbaum</translation>
+    </message>
+    <message>
+        <source>#3 Linear discriminant</source>
+        <translation>#3 Lineare Diskriminanzanalyse</translation>
+    </message>
+    <message>
+        <source>#4 Quadratic discriminant</source>
+        <translation>#4 Quadratische Diskriminanzanalyse</translation>
+    </message>
+    <message>
+        <source>#5 Naive Bayes</source>
+        <translation>#5 Naiver Bayes</translation>
+    </message>
+    <message>
+        <source>#6 SVM (linear)</source>
+        <translation>#6 SVM (linear)</translation>
+    </message>
+    <message>
+        <source>#7 k nearest neighbours</source>
+        <translation>#7 k nächste Nachbarn</translation>
+    </message>
+    <message>
+        <source>#8 SVM (quadratic)</source>
+        <translation>#8 SVM (quadratisch)</translation>
+    </message>
+    <message>
+        <source>#9 SVM (Gaussian)</source>
+        <translation>#9 SVM (Gauß)</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::DecisionSurfaceView</name>
+    <message>
+        <source>x1 (angular wheel acceleration, standardised)</source>
+        <translation>x1 (Radwinkelbeschleunigung, standardisiert)</translation>
+    </message>
+    <message>
+        <source>x2 (suspension travel velocity, standardised)</source>
+        <translation>x2 (Federweggeschwindigkeit, standardisiert)</translation>
+    </message>
+    <message>
+        <source>Misclassified (cross-validation)</source>
+        <translation>Falsch klassifiziert (Kreuzvalidierung)</translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation>x1</translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation>x2</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingCandidateModel</name>
+    <message>
+        <source>%1 by %2 at %3</source>
+        <translation>%1 von %2 am %3</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>A label away from every candidate window</source>
+        <translation>Ein Label abseits aller Kandidatenfenster</translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold and flagged by the model</source>
+        <translation>Über der Betriebslastschwelle und vom Modell markiert</translation>
+    </message>
+    <message>
+        <source>Flagged by the model</source>
+        <translation>Vom Modell markiert</translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold</source>
+        <translation>Über der Betriebslastschwelle</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Zeit [s]</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Label</translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation>x1</translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation>x2</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Sicherheit</translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak angular wheel acceleration (eq. 4.8)</source>
+        <translation>Standardisierter Spitze-Spitze-Wert der Radwinkelbeschleunigung (Gl. 4.8)</translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak suspension travel velocity (eq. 4.8)</source>
+        <translation>Standardisierter Spitze-Spitze-Wert der Federweggeschwindigkeit (Gl. 4.8)</translation>
+    </message>
+    <message>
+        <source>The class the current model predicts</source>
+        <translation>Die Klasse, die das aktuelle Modell vorhersagt</translation>
+    </message>
+    <message>
+        <source>The model&apos;s score of its class minus the next best</source>
+        <translation>Bewertung des Modells für seine Klasse abzüglich der nächstbesten</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingController</name>
+    <message>
+        <source>bundled model</source>
+        <translation>mitgeliefertes Modell</translation>
+    </message>
+    <message>
+        <source>Not read: %1</source>
+        <translation>Nicht gelesen: %1</translation>
+    </message>
+    <message>
+        <source>no labels file: choose one with Save labels as…</source>
+        <translation>keine Labeldatei: wählen Sie eine mit „Labels speichern unter…“</translation>
+    </message>
+    <message>
+        <source>No analysed ride is open to detect its special events again</source>
+        <translation>Keine analysierte Fahrt ist geöffnet, deren Sonderereignisse neu erkannt werden könnten</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>Wird gespeichert…</translation>
+    </message>
+    <message>
+        <source>Saved: %1 of %2</source>
+        <translation>Gespeichert: %1 zu %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n Label</numerusform>
+            <numerusform>%n Labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n ride(s)</source>
+        <translation>
+            <numerusform>%n Fahrt</numerusform>
+            <numerusform>%n Fahrten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 was not opened from a file: only a ride file can be labelled (its labels name the file and its sha256).</source>
+        <translation>%1 wurde nicht aus einer Datei geöffnet: Labels gibt es nur für Fahrtdateien (sie nennen die Datei und ihren SHA-256).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label(s) are shown read-only and are not attached to the changed file.</source>
+        <translation>
+            <numerusform>%1 hat sich geändert, seit sie gelabelt wurde (ihr SHA-256 ist jetzt %2…, die Labels gehören zu %3…). Ihr %n Label wird schreibgeschützt gezeigt und nicht an die geänderte Datei gehängt.</numerusform>
+            <numerusform>%1 hat sich geändert, seit sie gelabelt wurde (ihr SHA-256 ist jetzt %2…, die Labels gehören zu %3…). Ihre %n Labels werden schreibgeschützt gezeigt und nicht an die geänderte Datei gehängt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No candidates: %1</source>
+        <translation>Keine Kandidaten: %1</translation>
+    </message>
+    <message>
+        <source>%1 candidates, %2 labelled</source>
+        <translation>%1 Kandidaten, %2 gelabelt</translation>
+    </message>
+    <message>
+        <source>This ride&apos;s labels are read-only</source>
+        <translation>Die Labels dieser Fahrt sind schreibgeschützt</translation>
+    </message>
+    <message>
+        <source>Select a candidate or place the cursor on the plots first</source>
+        <translation>Wählen Sie zuerst einen Kandidaten oder setzen Sie den Cursor in die Diagramme</translation>
+    </message>
+    <message>
+        <source>Relabel %1 s as %2</source>
+        <translation>%1 s neu als %2 labeln</translation>
+    </message>
+    <message>
+        <source>Label %1 s as %2</source>
+        <translation>%1 s als %2 labeln</translation>
+    </message>
+    <message>
+        <source>Remove the label at %1 s</source>
+        <translation>Label bei %1 s entfernen</translation>
+    </message>
+    <message>
+        <source>Changed a label of %1</source>
+        <translation>Ein Label von %1 geändert</translation>
+    </message>
+    <message>
+        <source>Service load</source>
+        <translation>Betriebslast</translation>
+    </message>
+    <message>
+        <source>Label the selected window a service load (0)</source>
+        <translation>Gewähltes Fenster als Betriebslast labeln (0)</translation>
+    </message>
+    <message>
+        <source>Mild</source>
+        <translation>Leicht</translation>
+    </message>
+    <message>
+        <source>Label the selected window a mild special event (1)</source>
+        <translation>Gewähltes Fenster als leichtes Sonderereignis labeln (1)</translation>
+    </message>
+    <message>
+        <source>Severe</source>
+        <translation>Schwer</translation>
+    </message>
+    <message>
+        <source>Label the selected window a severe special event (2)</source>
+        <translation>Gewähltes Fenster als schweres Sonderereignis labeln (2)</translation>
+    </message>
+    <message>
+        <source>Remove label</source>
+        <translation>Label entfernen</translation>
+    </message>
+    <message>
+        <source>Remove the label of the selected window (Delete)</source>
+        <translation>Label des gewählten Fensters entfernen (Entf)</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Nächster</translation>
+    </message>
+    <message>
+        <source>The next candidate (N)</source>
+        <translation>Der nächste Kandidat (N)</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation>Vorheriger</translation>
+    </message>
+    <message>
+        <source>The previous candidate (P)</source>
+        <translation>Der vorherige Kandidat (P)</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Undo: %1 (Ctrl+Z)</source>
+        <translation>Rückgängig: %1 (Strg+Z)</translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation>Nichts rückgängig zu machen</translation>
+    </message>
+    <message>
+        <source>Redo: %1 (Ctrl+Shift+Z)</source>
+        <translation>Wiederholen: %1 (Strg+Umschalt+Z)</translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation>Nichts zu wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Open labels…</source>
+        <translation>Labels ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Save labels &amp;as…</source>
+        <translation>Labels speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Use impact &amp;model…</source>
+        <translation>Stoß&amp;modell verwenden…</translation>
+    </message>
+    <message>
+        <source>Classify the candidates with a saved impact model</source>
+        <translation>Die Kandidaten mit einem gespeicherten Stoßmodell klassifizieren</translation>
+    </message>
+    <message>
+        <source>&amp;Train classifier…</source>
+        <translation>Klassifikator &amp;trainieren…</translation>
+    </message>
+    <message>
+        <source>Cross-validate and train an impact classifier on the labels (Ctrl+T)</source>
+        <translation>Einen Stoßklassifikator an den Labels kreuzvalidieren und trainieren (Strg+T)</translation>
+    </message>
+    <message>
+        <source>Open labels</source>
+        <translation>Labels öffnen</translation>
+    </message>
+    <message>
+        <source>Labels (*.json);;All files (*)</source>
+        <translation>Labels (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Cannot open labels</source>
+        <translation>Labels können nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Save labels as</source>
+        <translation>Labels speichern unter</translation>
+    </message>
+    <message>
+        <source>Labels (*.json)</source>
+        <translation>Labels (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save labels</source>
+        <translation>Labels können nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Use impact model</source>
+        <translation>Stoßmodell verwenden</translation>
+    </message>
+    <message>
+        <source>Impact models (*.json);;All files (*)</source>
+        <translation>Stoßmodelle (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Cannot use the model</source>
+        <translation>Das Modell kann nicht verwendet werden</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingDock</name>
+    <message>
+        <source>Label the changed file anew</source>
+        <translation>Geänderte Datei neu labeln</translation>
+    </message>
+    <message>
+        <source>Review queue</source>
+        <translation>Prüfreihenfolge</translation>
+    </message>
+    <message>
+        <source>Ride:</source>
+        <translation>Fahrt:</translation>
+    </message>
+    <message>
+        <source>Labels file:</source>
+        <translation>Labeldatei:</translation>
+    </message>
+    <message>
+        <source>your name or initials</source>
+        <translation>Ihr Name oder Kürzel</translation>
+    </message>
+    <message>
+        <source>Recorded with every label you set</source>
+        <translation>Wird mit jedem Label gespeichert, das Sie setzen</translation>
+    </message>
+    <message>
+        <source>Author:</source>
+        <translation>Autor:</translation>
+    </message>
+    <message>
+        <source>z ≥ </source>
+        <translation>z ≥ </translation>
+    </message>
+    <message>
+        <source>A window is a candidate when x1 or x2 reaches this many standard deviations, or when the model classifies it as a special event</source>
+        <translation>Ein Fenster ist Kandidat, wenn x1 oder x2 so viele Standardabweichungen erreicht oder das Modell es als Sonderereignis klassifiziert</translation>
+    </message>
+    <message>
+        <source>Candidates:</source>
+        <translation>Kandidaten:</translation>
+    </message>
+    <message>
+        <source>Windows not labelled yet first, those the model is least certain about first</source>
+        <translation>Noch nicht gelabelte Fenster zuerst, darunter die, bei denen das Modell am unsichersten ist</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::TrainTask</name>
+    <message>
+        <source>Training %1</source>
+        <translation>%1 wird trainiert</translation>
+    </message>
+    <message>
+        <source>no labelled window: label some candidates first</source>
+        <translation>kein gelabeltes Fenster: labeln Sie zuerst einige Kandidaten</translation>
+    </message>
+    <message>
+        <source>no labelled window: %1</source>
+        <translation>kein gelabeltes Fenster: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::TrainingDialog</name>
+    <message>
+        <source>The labelled rides&apos; other windows are service loads</source>
+        <translation>Die übrigen Fenster der gelabelten Fahrten sind Betriebslasten</translation>
+    </message>
+    <message>
+        <source>Run cross-validation</source>
+        <translation>Kreuzvalidierung starten</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Save model…</source>
+        <translation>Modell speichern…</translation>
+    </message>
+    <message>
+        <source>Use the model and re-detect open rides</source>
+        <translation>Modell verwenden und offene Fahrten neu erkennen</translation>
+    </message>
+    <message>
+        <source>Train the impact classifier</source>
+        <translation>Stoßklassifikator trainieren</translation>
+    </message>
+    <message>
+        <source>Stratified k-fold cross-validation: each class dealt into k folds</source>
+        <translation>Stratifizierte k-fache Kreuzvalidierung: jede Klasse auf k Teilmengen verteilt</translation>
+    </message>
+    <message>
+        <source>Section 4.5.3: the rides&apos; windows away from every label and every unlabelled candidate join the training set as service loads</source>
+        <translation>Abschnitt 4.5.3: die Fenster der Fahrten abseits aller Labels und aller ungelabelten Kandidaten kommen als Betriebslasten in die Trainingsmenge</translation>
+    </message>
+    <message>
+        <source>Classifier</source>
+        <translation>Klassifikator</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Verfahren:</translation>
+    </message>
+    <message>
+        <source>Folds k:</source>
+        <translation>Teilmengen k:</translation>
+    </message>
+    <message>
+        <source>Nearest neighbours k:</source>
+        <translation>Nächste Nachbarn k:</translation>
+    </message>
+    <message>
+        <source>Tree leaves at most:</source>
+        <translation>Höchstens Blätter:</translation>
+    </message>
+    <message>
+        <source>Confusion matrix (Table 4.5)</source>
+        <translation>Konfusionsmatrix (Tabelle 4.5)</translation>
+    </message>
+    <message>
+        <source>TPR (%)</source>
+        <translation>TPR (%)</translation>
+    </message>
+    <message>
+        <source>PPV (%)</source>
+        <translation>PPV (%)</translation>
+    </message>
+    <message>
+        <source>Rows: actual class; columns: predicted class. TPR = correct / actual, PPV = correct / predicted; the corner is the accuracy. Out-of-fold predictions of every observation.</source>
+        <translation>Zeilen: tatsächliche Klasse; Spalten: vorhergesagte Klasse. TPR = richtig / tatsächlich, PPV = richtig / vorhergesagt; in der Ecke die Genauigkeit. Vorhersagen jeder Beobachtung außerhalb ihrer Trainingsteilmengen.</translation>
+    </message>
+    <message>
+        <source>Training set (Figure 4.10)</source>
+        <translation>Trainingsmenge (Abbildung 4.10)</translation>
+    </message>
+    <message>
+        <source>Decision surface</source>
+        <translation>Entscheidungsfläche</translation>
+    </message>
+    <message>
+        <source>Training set</source>
+        <translation>Trainingsmenge</translation>
+    </message>
+    <message>
+        <source>All classifiers (Figure 4.13)</source>
+        <translation>Alle Klassifikatoren (Abbildung 4.13)</translation>
+    </message>
+    <message>
+        <source>The labelling tool&apos;s candidates and the impact detection of the open rides use the trained model</source>
+        <translation>Die Kandidaten des Labelwerkzeugs und die Stoßerkennung der offenen Fahrten verwenden das trainierte Modell</translation>
+    </message>
+    <message>
+        <source>Save impact model</source>
+        <translation>Stoßmodell speichern</translation>
+    </message>
+    <message>
+        <source>Impact models (*.json)</source>
+        <translation>Stoßmodelle (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save the model</source>
+        <translation>Das Modell kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Canceled.</source>
+        <translation>Abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Cannot train: %1</source>
+        <translation>Training nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>No labels yet: label candidates in the Labels dock, then run the cross-validation.</source>
+        <translation>Noch keine Labels: labeln Sie Kandidaten im Labels-Dock, dann starten Sie die Kreuzvalidierung.</translation>
+    </message>
+    <message>
+        <source>%1 in %2. Run the cross-validation to train.</source>
+        <translation>%1 in %2. Starten Sie die Kreuzvalidierung, um zu trainieren.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n Label</numerusform>
+            <numerusform>%n Labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n ride(s)</source>
+        <translation>
+            <numerusform>%n Fahrt</numerusform>
+            <numerusform>%n Fahrten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Training set: %1 windows from %2, %3 service loads, %4 mild and %5 severe special events.</source>
+        <translation>Trainingsmenge: %1 Fenster aus %2, %3 Betriebslasten, %4 leichte und %5 schwere Sonderereignisse.</translation>
+    </message>
+    <message>
+        <source>Left out: %1</source>
+        <translation>Ausgelassen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>(and %n more)</source>
+        <translation>
+            <numerusform>(und %n weitere)</numerusform>
+            <numerusform>(und %n weitere)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: accuracy %2 % in %3-fold cross-validation</source>
+        <translation>%1: Genauigkeit %2 % in %3-facher Kreuzvalidierung</translation>
+    </message>
+    <message>
+        <source>Decision surface: %1</source>
+        <translation>Entscheidungsfläche: %1</translation>
+    </message>
+    <message>
+        <source>trained %1</source>
+        <translation>trainiert: %1</translation>
     </message>
 </context>
 </TS>

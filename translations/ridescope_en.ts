@@ -665,6 +665,14 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>Transfer functions</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Labels</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::MassView</name>
@@ -1291,6 +1299,617 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>from true slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ImpactClassNames</name>
+    <message>
+        <source>Service load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>service</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mild</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>severe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Service loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild special events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe special events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#1 Logistic regression</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#2 Decision tree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#3 Linear discriminant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#4 Quadratic discriminant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#5 Naive Bayes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#6 SVM (linear)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#7 k nearest neighbours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#8 SVM (quadratic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#9 SVM (Gaussian)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::DecisionSurfaceView</name>
+    <message>
+        <source>x1 (angular wheel acceleration, standardised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2 (suspension travel velocity, standardised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Misclassified (cross-validation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingCandidateModel</name>
+    <message>
+        <source>%1 by %2 at %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A label away from every candidate window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold and flagged by the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flagged by the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak angular wheel acceleration (eq. 4.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak suspension travel velocity (eq. 4.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The class the current model predicts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model&apos;s score of its class minus the next best</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingController</name>
+    <message>
+        <source>bundled model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no labels file: choose one with Save labels as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No analysed ride is open to detect its special events again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n label</numerusform>
+            <numerusform>%n labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n ride(s)</source>
+        <translation>
+            <numerusform>%n ride</numerusform>
+            <numerusform>%n rides</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 was not opened from a file: only a ride file can be labelled (its labels name the file and its sha256).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label(s) are shown read-only and are not attached to the changed file.</source>
+        <translation>
+            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label is shown read-only and is not attached to the changed file.</numerusform>
+            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n labels are shown read-only and are not attached to the changed file.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No candidates: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 candidates, %2 labelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This ride&apos;s labels are read-only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a candidate or place the cursor on the plots first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relabel %1 s as %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label %1 s as %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the label at %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Changed a label of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Service load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a service load (0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a mild special event (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a severe special event (2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the label of the selected window (Delete)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The next candidate (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The previous candidate (P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo: %1 (Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo: %1 (Ctrl+Shift+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open labels…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save labels &amp;as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use impact &amp;model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classify the candidates with a saved impact model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Train classifier…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-validate and train an impact classifier on the labels (Ctrl+T)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save labels as</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use impact model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Impact models (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingDock</name>
+    <message>
+        <source>Label the changed file anew</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review queue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ride:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>your name or initials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recorded with every label you set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Author:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>z ≥ </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A window is a candidate when x1 or x2 reaches this many standard deviations, or when the model classifies it as a special event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Candidates:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Windows not labelled yet first, those the model is least certain about first</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::TrainTask</name>
+    <message>
+        <source>Training %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no labelled window: label some candidates first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no labelled window: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::TrainingDialog</name>
+    <message>
+        <source>The labelled rides&apos; other windows are service loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run cross-validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the model and re-detect open rides</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train the impact classifier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stratified k-fold cross-validation: each class dealt into k folds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Section 4.5.3: the rides&apos; windows away from every label and every unlabelled candidate join the training set as service loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classifier</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Folds k:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nearest neighbours k:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tree leaves at most:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confusion matrix (Table 4.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TPR (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PPV (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rows: actual class; columns: predicted class. TPR = correct / actual, PPV = correct / predicted; the corner is the accuracy. Out-of-fold predictions of every observation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training set (Figure 4.10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Training set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All classifiers (Figure 4.13)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The labelling tool&apos;s candidates and the impact detection of the open rides use the trained model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save impact model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Impact models (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Canceled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot train: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No labels yet: label candidates in the Labels dock, then run the cross-validation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 in %2. Run the cross-validation to train.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n label</numerusform>
+            <numerusform>%n labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n ride(s)</source>
+        <translation>
+            <numerusform>%n ride</numerusform>
+            <numerusform>%n rides</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Training set: %1 windows from %2, %3 service loads, %4 mild and %5 severe special events.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left out: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>(and %n more)</source>
+        <translation>
+            <numerusform>(and %n more)</numerusform>
+            <numerusform>(and %n more)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: accuracy %2 % in %3-fold cross-validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision surface: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>trained %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -20,6 +20,10 @@ add_library(ridescope_widgets
   curve_map_view.cpp
   hilliness_view.cpp
   bode_view.cpp
+  labelling_candidate_model.cpp
+  labelling_markers.cpp
+  labelling_dock.cpp
+  decision_surface_view.cpp
 )
 add_library(ridescope::widgets ALIAS ridescope_widgets)
 target_include_directories(ridescope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -15,3 +15,8 @@ ridescope_gtest(test_road_docks_window GUI SOURCES test_road_docks_window.cpp LI
 
 # The road PSD dock and the road-class strip after estimating the simulated sample ride.
 ridescope_gtest(test_road_psd_window GUI SOURCES test_road_psd_window.cpp LIBS ridescope::app Qt6::Test)
+
+# The labelling tool in the main window: candidates, keys, undo, markers, autosave, stale rides.
+ridescope_gtest(test_labelling GUI SOURCES test_labelling.cpp LIBS ridescope::app Qt6::Test)
+# The training dialog: cross-validation in the worker, Table 4.5, Figures 4.10 and 4.13.
+ridescope_gtest(test_training_dialog GUI SOURCES test_training_dialog.cpp LIBS ridescope::app Qt6::Test)

@@ -24,6 +24,8 @@ ridescope_sanitize(labels_autosave_child)
 ridescope_gtest(test_labels_file SANITIZE SOURCES test_labels_file.cpp LIBS ridescope::importers)
 add_dependencies(test_labels_file labels_autosave_child)
 target_compile_definitions(test_labels_file PRIVATE RIDESCOPE_LABELS_CHILD="$<TARGET_FILE:labels_autosave_child>")
+# The training set built from a label set (the labelled rides read from their files).
+ridescope_gtest(test_label_training SANITIZE SOURCES test_label_training.cpp LIBS ridescope::importers)
 # Impact model files and feature tables (the files of `ridescope train`, `cv`, `predict`).
 ridescope_gtest(test_impact_files SANITIZE SOURCES test_impact_model_file.cpp test_feature_table.cpp
   LIBS ridescope::importers)

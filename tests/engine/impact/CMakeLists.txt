@@ -24,3 +24,6 @@ ridescope_gtest(test_engine_impact_detector SANITIZE
 # ... and their step() allocates nothing (the binary counts every operator new; not under ASan).
 ridescope_gtest(test_engine_impact_detector_no_allocation SANITIZE SOURCES test_impact_features_no_allocation.cpp
   LIBS ridescope::engine)
+
+# The labelling tool's candidates: windows above a service-load threshold or flagged by a model.
+ridescope_gtest(test_engine_label_candidates SANITIZE SOURCES test_label_candidates.cpp LIBS ridescope::engine)
