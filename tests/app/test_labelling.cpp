@@ -181,12 +181,21 @@ TEST_F(Labelling, KeysLabelTheBumpsAndUndoRedoRestoresTheExactLabelSet) {
   }
   EXPECT_EQ(markers->lines(0).size(), 2);
 
-  // About a second after the last change the file holds the set.
+  // About a second after the last change the file holds the set …
   QSignalSpy saved(labelling(), &LabellingController::saved);
   ASSERT_TRUE(labelling()->hasUnsavedChanges());
   ASSERT_TRUE(saved.wait(10'000));
   EXPECT_FALSE(labelling()->hasUnsavedChanges());
   EXPECT_EQ(loadLabelsFile(labels_path_.toStdString()), labelling()->labels());
+  // … and an undo is saved as well: the file goes back with it.
+  key(Qt::Key_Z, Qt::ControlModifier);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  ASSERT_TRUE(saved.wait(10'000));
+  EXPECT_EQ(loadLabelsFile(labels_path_.toStdString()), states[states.size() - 3]);
+  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_TRUE(saved.wait(10'000));
+  EXPECT_EQ(loadLabelsFile(labels_path_.toStdString()), states.back());
 
   dock()->selectRow(1);
   QApplication::processEvents();
@@ -326,6 +335,19 @@ TEST_F(Labelling, TheReviewQueueOffersTheLeastCertainWindowFirst) {
   dock()->setReviewQueue(false);
   dock()->setReviewQueue(true);
   EXPECT_EQ(dock()->shownOrder().back(), order[0]);
+
+  // Sorting by a column leaves the queue: by x2, largest first.
+  dock()->table()->sortByColumn(LabellingCandidateModel::X2Column, Qt::DescendingOrder);
+  EXPECT_FALSE(dock()->reviewQueue());
+  const QList<int> by_x2 = dock()->shownOrder();
+  for (int i = 1; i < by_x2.size(); ++i)
+    EXPECT_GE(rows[static_cast<std::size_t>(by_x2[i - 1])].x[1], rows[static_cast<std::size_t>(by_x2[i])].x[1]);
+  dock()->table()->sortByColumn(LabellingCandidateModel::ConfidenceColumn, Qt::AscendingOrder);
+  const QList<int> by_confidence = dock()->shownOrder();
+  for (int i = 1; i < by_confidence.size(); ++i) {
+    EXPECT_LE(rows[static_cast<std::size_t>(by_confidence[i - 1])].prediction->confidence(),
+              rows[static_cast<std::size_t>(by_confidence[i])].prediction->confidence());
+  }
 }
 
 }  // namespace
