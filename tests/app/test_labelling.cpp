@@ -53,6 +53,7 @@ class Labelling : public ::testing::Test {
     QApplication::setActiveWindow(window_.get());
     ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
     labelling()->setAuthor(QStringLiteral("tester"));
+    labelling()->setThreshold(2.0);  // the default (the settings outlive a test)
     // Candidates from the threshold alone (the bundled model is tested with the analysis).
     labelling()->setModel(nullptr);
   }
@@ -220,6 +221,27 @@ TEST_F(Labelling, TheMarkersFollowTheDistanceAxis) {
   ASSERT_EQ(labelling()->markers()->lines(0).size(), 1);
   EXPECT_NEAR(labelling()->markers()->lines(0)[0]->point1->coords().x(), open->distanceAt(t), 1e-9);
   EXPECT_GT(open->distanceAt(t), 50.0);  // ~6 m/s for ~10 s
+}
+
+TEST_F(Labelling, WithNoCandidateSelectedTheWindowAtTheCursorIsLabelled) {
+  ASSERT_TRUE(labelling()->openLabels(labels_path_));
+  ASSERT_NE(openRide(), 0);
+  labelling()->setThreshold(50.0);  // no candidate left
+  ASSERT_EQ(dock()->candidates()->rowCount(), 0);
+  EXPECT_EQ(dock()->summaryText(), QStringLiteral("0 candidates, 0 labelled"));
+  // The cursor half a second after the second bump: its strongest window there holds it.
+  window_->plotArea()->setCursorX(test::kBumps_s[1] + 0.5);
+  key(Qt::Key_2);
+  ASSERT_EQ(labelling()->labels().rides.size(), 1u);
+  ASSERT_EQ(labelled().events.size(), 1u);
+  EXPECT_EQ(labelled().events[0].label, ImpactClass::Severe);
+  EXPECT_GE(labelled().events[0].t_s, test::kBumps_s[1] - test::kBumpRise_s - 1e-9);
+  EXPECT_LE(labelled().events[0].t_s, test::kBumps_s[1] + 1e-9);
+  ASSERT_EQ(dock()->candidates()->rowCount(), 1);
+  EXPECT_FALSE(dock()->candidates()->row(0)->candidate);
+  EXPECT_EQ(labelling()->markers()->lines(0).size(), 1);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(labelling()->labels().rides.empty());
 }
 
 TEST_F(Labelling, ARideFileThatChangedShowsItsLabelsReadOnlyAndTakesNoneUnasked) {
