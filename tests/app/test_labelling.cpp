@@ -358,6 +358,12 @@ TEST_F(Labelling, TheReviewQueueOffersTheLeastCertainWindowFirst) {
   dock()->setReviewQueue(true);
   EXPECT_EQ(dock()->shownOrder().back(), order[0]);
 
+  QDockWidget* labels_dock = window_->findChild<QDockWidget*>(QStringLiteral("LabelsDock"));
+  ASSERT_NE(labels_dock, nullptr);
+  labels_dock->raise();
+  QApplication::processEvents();
+  labels_dock->grab().save(testArtifact(QStringLiteral("labelling_dock_review_queue.png")));
+
   // Sorting by a column leaves the queue: by x2, largest first.
   dock()->table()->sortByColumn(LabellingCandidateModel::X2Column, Qt::DescendingOrder);
   EXPECT_FALSE(dock()->reviewQueue());
