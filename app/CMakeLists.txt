@@ -22,6 +22,7 @@ add_library(ridescope_app STATIC
   cli/rainflow_command.cpp
   cli/validate_command.cpp
   cli/road_commands.cpp
+  cli/impact_commands.cpp
 )
 add_library(ridescope::app ALIAS ridescope_app)
 target_include_directories(ridescope_app PUBLIC ${PROJECT_SOURCE_DIR})

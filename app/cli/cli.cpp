@@ -82,9 +82,35 @@ std::vector<Command> makeCommands() {
        "for OpenCRG files, which this version does not read; a CSV is the reference line (0).",
        {names({"--lateral"}), {}},
        roadclassCommand},
-      {"train", "ridescope train LABELS --out MODEL.json [--classifier NAME]", "", {}, {}},
-      {"cv", "ridescope cv LABELS [--folds K] [--classifier NAME]", "", {}, {}},
-      {"predict", "ridescope predict MODEL.json FEATURES.csv", "", {}, {}},
+      {"train", "ridescope train LABELS --out MODEL.json [--classifier NAME] [--k N] [--folds K]",
+       "Trains an impact classifier (section 4.6.2, Table 4.4) on every observation of LABELS and\n"
+       "writes the impact model file MODEL.json: the feature settings, the standardisation of\n"
+       "eq. 4.8 and the classifier, with the class counts and the accuracy of a K-fold\n"
+       "stratified cross-validation (default 5; --folds 0 skips it).\n"
+       "LABELS is a labels file of the labelling tool (the labelled rides are read and their\n"
+       "windows' features standardised with the windows' own mean and standard deviation) or a\n"
+       "CSV with columns x1,x2,label (label: service, mild, severe). x1, x2 of a CSV are taken as\n"
+       "standardised features already: the model gets the identity standardisation (mean 0,\n"
+       "standard deviation 1).\n"
+       "NAME: tree (default; CART on Gini impurity, four leaves as Figure 4.14), logreg, lda, qda,\n"
+       "nb, svm-linear, svm-quadratic, svm-rbf or knn (k nearest neighbours, --k, default 1).",
+       {names({"--out", "--classifier", "--k", "--folds"}), {}},
+       trainCommand},
+      {"cv", "ridescope cv LABELS [--folds K] [--classifier NAME|all] [--k N] [--seed N]",
+       "Stratified K-fold cross-validation (default 5, section 4.6.2) of an impact classifier on\n"
+       "LABELS (as for train): each class shuffled with --seed (default 1; the same seed gives\n"
+       "the same folds) and dealt into the folds, a model trained on K - 1 folds and tested on the\n"
+       "held-out one. Prints the confusion matrix as Table 4.5 (rows: actual class, columns:\n"
+       "predicted), TPR = correct / actual and PPV = correct / predicted of every class, the\n"
+       "accuracy and the mean time of one prediction. --classifier all prints Table 4.4: every\n"
+       "classifier's accuracy and prediction time relative to the fastest.",
+       {names({"--folds", "--classifier", "--k", "--seed"}), {}},
+       cvCommand},
+      {"predict", "ridescope predict MODEL.json FEATURES.csv",
+       "Classifies every row of FEATURES.csv (columns x1 and x2, standardised features; a label\n"
+       "column is ignored) with the classifier of the impact model file MODEL.json and prints one\n"
+       "label (service, mild or severe) per row, in row order, and nothing else.",
+       {}, predictCommand},
       {"fleet", "ridescope fleet PROFILES... --out DIR", "", {}, {}},
       {"export", "ridescope export RIDE --rpc FILE.rsp", "", {}, {}},
   };

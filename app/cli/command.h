@@ -46,5 +46,8 @@ int rainflowCommand(const Context& ctx);
 int validateCommand(const Context& ctx);
 int roadgenCommand(const Context& ctx);
 int roadclassCommand(const Context& ctx);
+int trainCommand(const Context& ctx);
+int cvCommand(const Context& ctx);
+int predictCommand(const Context& ctx);
 
 }  // namespace ridescope::cli

@@ -1,6 +1,6 @@
 # The application end to end: the `ridescope` executable headless, and the main window.
 ridescope_gtest(test_cli SOURCES test_cli.cpp test_cli_rainflow.cpp test_cli_road.cpp test_cli_validate.cpp
-  test_cli_analyze_impacts.cpp LIBS Qt6::Core)
+  test_cli_impact.cpp test_cli_analyze_impacts.cpp LIBS Qt6::Core)
 add_dependencies(test_cli ridescope)
 target_compile_definitions(test_cli PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>")
 
