@@ -1,7 +1,9 @@
 // `ridescope train`, `cv` and `predict` (cli.md): the impact classifiers of section 4.6.2.
 //
-// LABELS is a feature table, a CSV x1,x2,label (feature_table.h; a labels file of the
-// labelling tool is refused for now) whose x1, x2 are standardised features already: a model trained from it
+// LABELS is either a labels file of the labelling tool (JSON, labels_file.h: the labelled
+// rides are read, their windows' raw features extracted and standardised by eq. 4.8 with
+// µ and σ of these windows, label_training.h) or a feature table, a CSV x1,x2,label
+// (feature_table.h) whose x1, x2 are standardised features already: a model trained from it
 // carries the identity standardisation (mean 0, stddev 1), so that a detector using it
 // classifies its windows' raw peak-to-peak values as they are (docs/contracts.md).
 //
@@ -17,6 +19,8 @@
 #include "importers/feature_table.h"
 #include "importers/impact_model_file.h"
 #include "importers/import_error.h"
+#include "importers/label_training.h"
+#include "importers/labels_file.h"
 #include "ridescope/engine/impact/classifier.h"
 #include "ridescope/engine/impact/impact_detector.h"
 
@@ -91,14 +95,31 @@ struct TrainingData {
   bool from_labels = false;
 };
 
-TrainingData loadTrainingData(const Context&, const QString& path) {
+TrainingData loadTrainingData(const Context& ctx, const QString& path) {
   const std::string file = path.toStdString();
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) throw ImportError(file, "cannot open: " + f.errorString().toStdString());
   const QByteArray head = f.read(4096);
   TrainingData data;
   if (looksLikeJson(std::string_view(head.constData(), static_cast<std::size_t>(head.size())))) {
-    throw ImportError(file, "a labels file: this version trains from feature tables only (a CSV with columns x1,x2,label)");
+    const LabelSet labels = loadLabelsFile(file);
+    LabelTrainingOptions options;
+    options.tuning = data.tuning;
+    const LabelTrainingSet windows = trainingSetFromLabels(labels, options, {}, ctx.progress(QStringLiteral("features")));
+    for (const std::string& note : windows.notes) ctx.streams.err << "ridescope: " << note << '\n';
+    if (windows.windows.size() < 2) {
+      throw ImportError(file, "the labels give " + std::to_string(windows.windows.size()) +
+                                  " training windows; at least two are needed");
+    }
+    impact::StandardisedSet s;
+    try {
+      s = impact::standardise(windows.windows);
+    } catch (const std::invalid_argument& e) {
+      throw ImportError(file, e.what());
+    }
+    data.set = std::move(s.set);
+    data.standardisation = s.standardisation;
+    data.from_labels = true;
   } else {
     data.set = loadFeatureTable(file, FeatureLabels::kRequired).trainingSet();
   }

@@ -1,11 +1,12 @@
 // `ridescope train`, `cv` and `predict` as a user runs them (cli.md): the scikit-learn
-// reference set of tests/data/impact end to end, the shapes of --json,
-// and the refusals with their exit statuses.
+// reference set of tests/data/impact end to end, a labels file of a ride with known bumps,
+// the shapes of --json, and the refusals with their exit statuses.
 
 #include "cli_test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -13,6 +14,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 
+#include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -139,6 +142,62 @@ TEST(CliImpact, CvTextIsTable45AndAllIsTable44) {
   }
 }
 
+// 60 s at 100 Hz: smooth riding with sharp bumps (the suspension compressed by `height` in
+// 30 ms, back in 120 ms, the front wheel slowed meanwhile, eq. 4.7).
+QByteArray bumpyRideCsv() {
+  const double bumps[3][2] = {{10.0, 0.03}, {25.0, 0.03}, {40.0, 0.09}};
+  QByteArray csv = "t,v,omega_ft,s_ft\n";
+  for (int k = 0; k <= 6000; ++k) {
+    const double t = k / 100.0;
+    double omega = 20.0 + 0.2 * std::sin(2 * std::numbers::pi * 1.3 * t);
+    double s = 0.02 * std::sin(2 * std::numbers::pi * 0.7 * t);
+    for (const auto& [at, height] : bumps) {
+      const double u = t - (at - 0.03);
+      if (u >= 0.0 && u <= 0.03) s += height * u / 0.03;
+      if (u > 0.03 && u <= 0.15) s += height * (1.0 - (u - 0.03) / 0.12);
+      if (u >= 0.0 && u <= 0.15) omega -= 60.0 * height;
+    }
+    csv += QByteArray::number(t, 'f', 2) + ',' + QByteArray::number(0.3 * omega, 'f', 6) + ',' +
+           QByteArray::number(omega, 'f', 6) + ',' + QByteArray::number(s, 'f', 6) + '\n';
+  }
+  return csv;
+}
+
+TEST(CliImpact, TrainsFromALabelsFileWithTheWindowsStandardisation) {
+  QTemporaryDir dir;
+  const QByteArray ride = bumpyRideCsv();
+  writeFile(dir, QStringLiteral("ride.csv"), ride);
+  const QString sha = QString::fromLatin1(QCryptographicHash::hash(ride, QCryptographicHash::Sha256).toHex());
+  const auto event = [](double t, const char* label) {
+    return QJsonObject{{QStringLiteral("t_s"), t}, {QStringLiteral("label"), QLatin1String(label)},
+                       {QStringLiteral("author"), QStringLiteral("test")},
+                       {QStringLiteral("timestamp"), QStringLiteral("2024-05-01T10:00:00Z")}};
+  };
+  const QJsonObject labels{
+      {QStringLiteral("format"), QStringLiteral("ridescope-labels")},
+      {QStringLiteral("version"), 1},
+      {QStringLiteral("rides"), QJsonArray{QJsonObject{{QStringLiteral("path"), QStringLiteral("ride.csv")},
+                                                       {QStringLiteral("sha256"), sha},
+                                                       {QStringLiteral("events"), QJsonArray{event(10.0, "mild"), event(25.0, "mild"),
+                                                                                             event(40.0, "severe")}}}}}};
+  const QString labels_path = writeFile(dir, QStringLiteral("labels.json"), QJsonDocument(labels).toJson());
+  const QString model = dir.filePath(QStringLiteral("model.json"));
+  const CommandRun t = ridescope({QStringLiteral("train"), labels_path, QStringLiteral("--out"), model, QStringLiteral("--folds"),
+                                  QStringLiteral("0"), QStringLiteral("--json")});
+  ASSERT_EQ(t.status, 0) << t.err.toStdString();
+  const QJsonObject file = readJson(model);
+  const QJsonObject counts = file[QStringLiteral("training")][QStringLiteral("class_counts")].toObject();
+  EXPECT_EQ(counts[QStringLiteral("mild")].toInt(), 2);
+  EXPECT_EQ(counts[QStringLiteral("severe")].toInt(), 1);
+  EXPECT_GT(counts[QStringLiteral("service")].toInt(), 20);
+  // µ and σ of the windows' raw peak-to-peak values (eq. 4.8), not the identity.
+  const QJsonArray mean = file[QStringLiteral("standardisation")][QStringLiteral("mean")].toArray();
+  const QJsonArray stddev = file[QStringLiteral("standardisation")][QStringLiteral("stddev")].toArray();
+  EXPECT_GT(mean[1].toDouble(), 0.0);
+  EXPECT_GT(stddev[1].toDouble(), 0.0);
+  EXPECT_NE(stddev[1].toDouble(), 1.0);
+}
+
 TEST(CliImpact, RefusalsHaveTheirExitStatus) {
   QTemporaryDir dir;
   const QString out = dir.filePath(QStringLiteral("m.json"));
@@ -172,12 +231,11 @@ TEST(CliImpact, RefusalsHaveTheirExitStatus) {
                                     QStringLiteral("qda")});
   EXPECT_EQ(qda.status, 3);
   EXPECT_TRUE(qda.err.contains(QStringLiteral("qda: class 'service' needs at least 3 observations"))) << qda.err.toStdString();
-  const QString labels = writeFile(dir, QStringLiteral("labels.json"),
-                                   "{\"format\": \"ridescope-labels\", \"version\": 1, \"rides\": []}");
-  const CommandRun l = ridescope({QStringLiteral("train"), labels, QStringLiteral("--out"), out});
+  const QString no_rides = writeFile(dir, QStringLiteral("labels.json"),
+                                     "{\"format\": \"ridescope-labels\", \"version\": 1, \"rides\": []}");
+  const CommandRun l = ridescope({QStringLiteral("train"), no_rides, QStringLiteral("--out"), out});
   EXPECT_EQ(l.status, 3);
-  EXPECT_TRUE(l.err.contains(QStringLiteral("labels.json: a labels file: this version trains from feature tables only")))
-      << l.err.toStdString();
+  EXPECT_TRUE(l.err.contains(QStringLiteral("labels.json: the labels give 0 training windows"))) << l.err.toStdString();
 
   // A model that cannot be written: 1, nothing left.
   const QString unwritable = dir.filePath(QStringLiteral("no/such/folder/m.json"));
