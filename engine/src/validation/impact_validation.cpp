@@ -1,12 +1,10 @@
 #include "ridescope/engine/validation/impact_validation.h"
 
+#include "parallel_rides.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace ridescope::validation {
 
@@ -189,49 +187,16 @@ ImpactSet simulateImpactSet(const std::vector<ImpactScenario>& scenarios, const 
   struct Outcome {
     ImpactRide ride;
     std::vector<impact::LabelledWindow> windows;
-    std::exception_ptr error;
   };
   std::vector<Outcome> outcomes(scenarios.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  auto work = [&] {
-    for (std::size_t i = next++; i < scenarios.size(); i = next++) {
-      Outcome& o = outcomes[i];
-      try {
-        if (stop) throw sim::SimulationCanceled();
-        const sim::SimulationResult r =
-            sim::simulate(scenarios[i].scenario, vehicle, [&stop](double) { return !stop.load(); });
-        o.ride = reduceRide(scenarios[i], r);
-        o.windows = truthWindows(o.ride, tuning);
-      } catch (...) {
-        o.error = std::current_exception();
-        stop = true;
-      }
-      std::lock_guard lock(progress_mutex);
-      ++done;
-      if (progress && !progress(static_cast<double>(done) / static_cast<double>(scenarios.size()))) stop = true;
-    }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(scenarios.size(), 1)));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-
-  // The first real failure, else the cancellation.
-  std::exception_ptr canceled;
-  for (Outcome& o : outcomes) {
-    if (!o.error) continue;
-    try {
-      std::rethrow_exception(o.error);
-    } catch (const sim::SimulationCanceled&) {
-      if (!canceled) canceled = o.error;
-    }
-  }
-  if (canceled) std::rethrow_exception(canceled);
+  detail::runRidesInParallel(scenarios.size(), threads, progress,
+                             [&](std::size_t i, const std::function<bool()>& keep_going) {
+    Outcome& o = outcomes[i];
+    const sim::SimulationResult r =
+        sim::simulate(scenarios[i].scenario, vehicle, [&keep_going](double) { return keep_going(); });
+    o.ride = reduceRide(scenarios[i], r);
+    o.windows = truthWindows(o.ride, tuning);
+  });
 
   ImpactSet set;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {

@@ -1,17 +1,15 @@
 #include "ridescope/engine/validation/loads_validation.h"
 
+#include "parallel_rides.h"
+
 #include "ridescope/engine/loads/damage.h"
 #include "ridescope/engine/loads/rainflow.h"
 #include "ridescope/engine/sim/simulation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace ridescope::validation {
 namespace {
@@ -270,60 +268,26 @@ LoadsValidation validateLoads(const std::vector<LoadsScenario>& scenarios, const
     std::optional<MassRow> mass;
     std::vector<DamageRow> damage;
     double duration_s = 0.0;
-    std::exception_ptr error;
   };
   std::vector<Outcome> outcomes(scenarios.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  auto work = [&] {
-    for (std::size_t i = next++; i < scenarios.size(); i = next++) {
-      Outcome& o = outcomes[i];
-      try {
-        if (stop) throw sim::SimulationCanceled();
-        const LoadsScenario& s = scenarios[i];
-        sim::SimulationResult sim = sim::simulate(s.scenario, vehicle, [&stop](double) { return !stop.load(); });
-        if (prepare) prepare(sim, s.scenario);
-        const Ride& ride = sim.ride;
-        if (const Channel* v = ride.find("v"); v && v->size() > 1) {
-          o.duration_s = v->time_s()[v->size() - 1] - v->time_s()[0];
-        }
-        const std::string& name = s.scenario.name;
-        switch (s.check) {
-          case LoadsCheck::kPlateaus: o.plateaus = validatePlateaus(name, ride, vehicle, tuning); break;
-          case LoadsCheck::kElevation: o.elevation = validateElevation(name, ride, vehicle, tuning); break;
-          case LoadsCheck::kMass: o.mass = validateMass(name, ride, vehicle, tuning); break;
-          case LoadsCheck::kDamage: o.damage = validateDamage(name, ride, vehicle, tuning); break;
-        }
-      } catch (...) {
-        o.error = std::current_exception();
-        stop = true;
-      }
-      std::lock_guard lock(progress_mutex);
-      ++done;
-      if (progress && !progress(static_cast<double>(done) / static_cast<double>(scenarios.size()))) stop = true;
+  detail::runRidesInParallel(scenarios.size(), threads, progress,
+                             [&](std::size_t i, const std::function<bool()>& keep_going) {
+    Outcome& o = outcomes[i];
+    const LoadsScenario& s = scenarios[i];
+    sim::SimulationResult sim = sim::simulate(s.scenario, vehicle, [&keep_going](double) { return keep_going(); });
+    if (prepare) prepare(sim, s.scenario);
+    const Ride& ride = sim.ride;
+    if (const Channel* v = ride.find("v"); v && v->size() > 1) {
+      o.duration_s = v->time_s()[v->size() - 1] - v->time_s()[0];
     }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(scenarios.size(), 1)));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-
-  // A failure of one ride stops the others (they then end in SimulationCanceled): the first
-  // real failure is rethrown, the cancellation only when there is nothing else.
-  std::exception_ptr canceled;
-  for (Outcome& o : outcomes) {
-    if (!o.error) continue;
-    try {
-      std::rethrow_exception(o.error);
-    } catch (const sim::SimulationCanceled&) {
-      if (!canceled) canceled = o.error;
+    const std::string& name = s.scenario.name;
+    switch (s.check) {
+      case LoadsCheck::kPlateaus: o.plateaus = validatePlateaus(name, ride, vehicle, tuning); break;
+      case LoadsCheck::kElevation: o.elevation = validateElevation(name, ride, vehicle, tuning); break;
+      case LoadsCheck::kMass: o.mass = validateMass(name, ride, vehicle, tuning); break;
+      case LoadsCheck::kDamage: o.damage = validateDamage(name, ride, vehicle, tuning); break;
     }
-  }
-  if (canceled) std::rethrow_exception(canceled);
+  });
   LoadsValidation result;
   for (Outcome& o : outcomes) {
     result.plateaus.insert(result.plateaus.end(), o.plateaus.begin(), o.plateaus.end());
