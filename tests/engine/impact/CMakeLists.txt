@@ -13,16 +13,15 @@ if(NOT RIDESCOPE_SANITIZE)
   target_compile_definitions(test_engine_impact_reference_script PRIVATE
     RIDESCOPE_PYTHON3="$<$<BOOL:${RIDESCOPE_PYTHON3}>:${RIDESCOPE_PYTHON3}>")
 endif()
-# predict() allocates nothing: the binary counts every operator new (not under ASan, whose
-# allocator it would replace).
-ridescope_gtest(test_engine_impact_no_allocation SANITIZE SOURCES test_no_allocation.cpp LIBS ridescope::engine)
+# predict() and the feature extractor's and detector's step() allocate nothing: the binary
+# counts every operator new (not under ASan, whose allocator it would replace).
+ridescope_gtest(test_engine_impact_no_allocation SANITIZE
+  SOURCES allocation_counter.cpp test_no_allocation.cpp test_impact_features_no_allocation.cpp
+  LIBS ridescope::engine)
 
 # The impact features and detector of section 4.5 (eq. 4.7, 4.8), online.
 ridescope_gtest(test_engine_impact_detector SANITIZE
   SOURCES test_impact_features.cpp test_impact_detector.cpp
-  LIBS ridescope::engine)
-# ... and their step() allocates nothing (the binary counts every operator new; not under ASan).
-ridescope_gtest(test_engine_impact_detector_no_allocation SANITIZE SOURCES test_impact_features_no_allocation.cpp
   LIBS ridescope::engine)
 
 # The labelling tool's candidates: windows above a service-load threshold or flagged by a model.

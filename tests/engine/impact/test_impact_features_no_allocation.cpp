@@ -1,8 +1,10 @@
 // impact_detector.h promises that after construction the feature extractor allocates nothing
 // (an ECU could run it), and the detector nothing either while its events fit the room it
-// keeps for them: this binary replaces the global operator new with one that counts.
+// keeps for them (allocation_counter.cpp counts every operator new).
 
 #include "ridescope/engine/impact/impact_detector.h"
+
+#include "allocation_counter.h"
 
 #include <gtest/gtest.h>
 
@@ -13,25 +15,7 @@
 #include <memory>
 #include <new>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define RIDESCOPE_COUNT_ALLOCATIONS 0  // ASan brings its own operator new
-#else
-#define RIDESCOPE_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if RIDESCOPE_COUNT_ALLOCATIONS
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
+using ridescope::test::g_allocations;
 
 namespace {
 

@@ -1,8 +1,10 @@
 // classifier.h promises that predict() allocates nothing (an ECU could run it): this binary
-// replaces the global operator new with one that counts, trains every classifier and
+// counts every operator new (allocation_counter.cpp), trains every classifier and
 // counts the allocations of many predictions.
 
 #include "ridescope/engine/impact/classifier.h"
+
+#include "allocation_counter.h"
 
 #include <gtest/gtest.h>
 
@@ -12,25 +14,7 @@
 #include <memory>
 #include <new>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define RIDESCOPE_COUNT_ALLOCATIONS 0  // ASan brings its own operator new
-#else
-#define RIDESCOPE_COUNT_ALLOCATIONS 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if RIDESCOPE_COUNT_ALLOCATIONS
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
+using ridescope::test::g_allocations;
 
 namespace {
 
