@@ -19,6 +19,7 @@ add_library(ridescope_importers
   labels_file.cpp
   label_training.cpp
   impact_model_file.cpp
+  json_object.cpp
   feature_table.cpp
   bundled_impact_model.cpp
 )

@@ -1,3 +1,4 @@
+#include "importers/json_object.h"
 #include "importers/impact_model_file.h"
 
 #include "importers/atomic_file.h"
@@ -26,11 +27,6 @@ QString qs(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<
 
 [[noreturn]] void refuse(const std::string& source, const std::string& key, const std::string& problem) {
   throw ImportError(source, "key '" + key + "': " + problem);
-}
-
-std::size_t lineOf(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 // A JSON reader that knows where it is, for the messages.
@@ -201,15 +197,7 @@ QByteArray impactModelJson(const impact::ImpactModel& model, const std::optional
 }
 
 ImpactModelFile parseImpactModelJson(std::string_view json_text, const std::string& source_name) {
-  QJsonParseError error;
-  const QJsonDocument doc =
-      QJsonDocument::fromJson(QByteArray(json_text.data(), static_cast<qsizetype>(json_text.size())), &error);
-  if (error.error != QJsonParseError::NoError) {
-    const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
-    throw ImportError(source_name, lineOf(json_text, offset), "not JSON: " + error.errorString().toStdString());
-  }
-  if (!doc.isObject()) throw ImportError(source_name, "not an impact model file: expected a JSON object");
-  const QJsonObject root = doc.object();
+  const QJsonObject root = parseJsonObject(json_text, source_name, "an impact model file");
   const std::string expected = "\"" + std::string(kImpactModelFormat) + "\"";
   const QJsonValue format = root.value(QStringLiteral("format"));
   if (format.isUndefined()) refuse(source_name, "format", "missing (an impact model file says " + expected + ")");

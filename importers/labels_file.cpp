@@ -1,3 +1,4 @@
+#include "importers/json_object.h"
 #include "importers/labels_file.h"
 
 #include "importers/atomic_file.h"
@@ -36,11 +37,6 @@ std::string spath(const QString& s) { return QFile::encodeName(s).toStdString();
 
 [[noreturn]] void refuse(const std::string& source, const std::string& key, const std::string& problem) {
   throw ImportError(source, "key '" + key + "': " + problem);
-}
-
-std::size_t lineOf(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 std::string labelList() {
@@ -201,15 +197,7 @@ std::optional<ImpactLabel> LabelSet::remove(std::string_view sha256, double t_s,
 }
 
 LabelSet parseLabelsJson(std::string_view json_text, const std::string& source_name, const std::string& base_dir) {
-  QJsonParseError error;
-  const QJsonDocument doc =
-      QJsonDocument::fromJson(QByteArray(json_text.data(), static_cast<qsizetype>(json_text.size())), &error);
-  if (error.error != QJsonParseError::NoError) {
-    const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
-    throw ImportError(source_name, lineOf(json_text, offset), "not JSON: " + error.errorString().toStdString());
-  }
-  if (!doc.isObject()) throw ImportError(source_name, "not a labels file: expected a JSON object");
-  const QJsonObject root = doc.object();
+  const QJsonObject root = parseJsonObject(json_text, source_name, "a labels file");
 
   const QJsonValue format = root.value(kFormatKey);
   if (format.isUndefined()) refuse(source_name, "format", "missing (a labels file says \"ridescope-labels\")");

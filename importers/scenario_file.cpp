@@ -1,3 +1,4 @@
+#include "importers/json_object.h"
 #include "importers/scenario_file.h"
 
 #include "importers/scenario_units.h"
@@ -68,11 +69,6 @@ std::string member(const std::string& prefix, std::string_view key) {
 }
 
 std::string element(const std::string& path, qsizetype i) { return path + "[" + std::to_string(i) + "]"; }
-
-std::size_t lineOf(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
 
 QString decode(const std::string& path) { return QFile::decodeName(QByteArray::fromStdString(path)); }
 std::string encode(const QString& path) { return QFile::encodeName(path).toStdString(); }
@@ -432,15 +428,7 @@ std::vector<std::string_view> cells(std::string_view line) {
 }  // namespace
 
 sim::Scenario parseScenarioJson(std::string_view json_text, const std::string& source_name) {
-  QJsonParseError error;
-  const QJsonDocument doc = QJsonDocument::fromJson(
-      QByteArray(json_text.data(), static_cast<qsizetype>(json_text.size())), &error);
-  if (error.error != QJsonParseError::NoError) {
-    const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
-    throw ImportError(source_name, lineOf(json_text, offset), "not JSON: " + error.errorString().toStdString());
-  }
-  if (!doc.isObject()) throw ImportError(source_name, "not a scenario: expected a JSON object");
-  const QJsonObject root = doc.object();
+  const QJsonObject root = parseJsonObject(json_text, source_name, "a scenario");
   const Reader r(source_name);
 
   Scenario s;

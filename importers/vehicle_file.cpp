@@ -1,3 +1,4 @@
+#include "importers/json_object.h"
 #include "importers/vehicle_file.h"
 
 #include "importers/resources.h"
@@ -82,21 +83,8 @@ QString qs(const char* latin1) { return QString::fromLatin1(latin1); }
 }
 
 // The 1-based line of byte `offset` in `text`.
-std::size_t lineOf(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
 QJsonObject parseObject(std::string_view text, const std::string& source) {
-  QJsonParseError error;
-  const QJsonDocument doc = QJsonDocument::fromJson(
-      QByteArray(text.data(), static_cast<qsizetype>(text.size())), &error);
-  if (error.error != QJsonParseError::NoError) {
-    const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
-    throw ImportError(source, lineOf(text, offset), "not JSON: " + error.errorString().toStdString());
-  }
-  if (!doc.isObject()) throw ImportError(source, "not a vehicle file: expected a JSON object");
-  return doc.object();
+  return parseJsonObject(text, source, "a vehicle file");
 }
 
 std::string baseName(const std::string& path) {
@@ -188,14 +176,7 @@ VehicleFile parseVehicleFile(std::string_view json_text, const std::string& sour
                              : QDir(QFile::decodeName(QByteArray::fromStdString(base_dir))).filePath(name);
     const std::string tuning_path = QFile::encodeName(path).toStdString();
     const QByteArray bytes = readBytes(tuning_path);
-    QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &error);
-    if (error.error != QJsonParseError::NoError) {
-      const std::size_t offset = error.offset < 0 ? 0 : static_cast<std::size_t>(error.offset);
-      throw ImportError(tuning_path, lineOf(view(bytes), offset), "not JSON: " + error.errorString().toStdString());
-    }
-    if (!doc.isObject()) throw ImportError(tuning_path, "not a tuning file: expected a JSON object");
-    file.tuning = parseTuningObject(doc.object(), tuning_path);
+    file.tuning = parseTuningObject(parseJsonObject(view(bytes), tuning_path, "a tuning file"), tuning_path);
   }
   return file;
 }
