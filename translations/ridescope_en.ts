@@ -2,6 +2,239 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>FigureExport</name>
+    <message>
+        <source>%1: cannot write this format (use %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the figure could not be drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>FleetReport</name>
+    <message>
+        <source>Fleet report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Profiles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantiles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bootstrap resamples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bootstrap seed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Common mileage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Features</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of the vehicles with Q50, Q95 and Q99 (Figure 5.3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 by %2 (Figure 5.4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time at level at %1 km (Figure 5.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Median vehicle (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sum of the vehicles (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rainflow targets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Component</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Personas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k = %1, mean silhouette %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Persona</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle ids</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicles on %1 and %2 by persona, the centres marked</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skipped inputs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ImpactClassNames</name>
+    <message>
+        <source>Service load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>service</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mild</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>severe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Service loads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild special events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe special events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#1 Logistic regression</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#2 Decision tree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#3 Linear discriminant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#4 Quadratic discriminant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#5 Naive Bayes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#6 SVM (linear)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#7 k nearest neighbours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#8 SVM (quadratic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#9 SVM (Gaussian)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>PlotLayout</name>
     <message>
         <source>&quot;%1&quot;: missing; this is not a plot layout</source>
@@ -41,6 +274,209 @@
     </message>
     <message>
         <source>%1: expected a JSON object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>RideReport</name>
+    <message>
+        <source>Ride report: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channels of the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mass and slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mass estimate (section 2.3.3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Converged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time of valid acceleration events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation gain h_p (eq. 3.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation loss h_n (eq. 3.9)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mass convergence (Figure 2.11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road slope and elevation (Figures 2.9, 2.10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 curves; curviness %2 rad per km (eq. 3.7).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve map (Figures 3.10, 3.11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean radius (m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curviness (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GPS track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Road roughness (ISO 8608)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance (km)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Share (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wheel forces and pseudo-damage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudo-damage of eq. 2.56 with the exponent β = %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Component</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudo-damage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rainflow matrices of %1 (Figure 2.15)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Special events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 special events.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x1 (α, z-score)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2 (ṡ, z-score)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle and tuning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tuning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inputs and software</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -87,6 +523,13 @@
     </message>
     <message>
         <source>nothing could be estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::AttachGpsTask</name>
+    <message>
+        <source>Attaching %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -216,6 +659,187 @@
     </message>
     <message>
         <source>Estimated force parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::ChannelMapController</name>
+    <message>
+        <source>Channels are mapped on a ride as it was loaded; map them there and estimate again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The channel map could not be saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ride was closed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mapping the channels of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (channel map of logger %2, saved)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The channel map of logger %1 was not applied: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (channel map of logger %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::ChannelMapDialog</name>
+    <message>
+        <source>Map channels of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the canonical channel each of the logger&apos;s channels stands for, and the unit it is in (or a factor and an offset: value · factor + offset). The map is saved for the logger: its next files open mapped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name the map is saved under; any file whose channels it names opens with it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Logger:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Factor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First value mapped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(as it is)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The channel stays as the file has it, an extra channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, in %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>factor, offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The unit the file&apos;s values are in, converted to the target&apos;s unit; empty: the factor and offset apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value · factor + offset, in the target&apos;s unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row %1 (%2): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not valid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a target for at least one channel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give the logger a name: the map is saved under it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::CompareRidesDialog</name>
+    <message>
+        <source>Compare rides</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time offset [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance offset [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Mark the cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remembers where the cursor is: the event the other rides are aligned on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each ride is drawn shifted by its offset along the x-axis; what is read off its traces is read at its own time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Align at cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moves this ride so that its point under the cursor lies on the mark</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the cursor on the event first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark at %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark at %1 s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -392,6 +1016,33 @@ r̄_c = %3 m   γ̄ = %4°   c = %5 rad</source>
 Circle fitted to the GPS track: r = %1 m</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Selected window</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::DecisionSurfaceView</name>
+    <message>
+        <source>x1 (angular wheel acceleration, standardised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2 (suspension travel velocity, standardised)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Misclassified (cross-validation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::EstimatorView</name>
@@ -401,6 +1052,177 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
     <message>
         <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::FeatureHistogramView</name>
+    <message>
+        <source>Vehicles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % intervals</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::FleetWindow</name>
+    <message>
+        <source>Fleet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feature:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantiles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grouped by:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Groups</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>y:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Personas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Filter the vehicles (id or any value)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such figure (quantiles, groups, personas)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not JSON: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: schema: expected %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: store: only a SQLite store can be opened here, not &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: store: %2 does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fleet: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::GpsAttachController</name>
+    <message>
+        <source>A GPS track is attached to a ride as it was loaded; attach it there and estimate again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ride was closed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 attached: %2 fixes at an offset of %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The track and the ride do not both carry absolute time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::GpsOffsetDialog</name>
+    <message>
+        <source>Attach GPS track</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 fixes from %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ride and the track both carry UTC times: an offset of 0 s aligns them; another offset corrects a clock that is off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ride carries no absolute time: the offset is the ride time of the track&apos;s first fix.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Matching the GPS speed to the ride&apos;s speed suggests %1 s (r = %2, rms %3 m/s over %4 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The GPS speed could not be matched to the ride&apos;s speed (no speed channel v, or too little overlap).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the suggested offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::GroupBoxView</name>
+    <message>
+        <source>%1 (n = %2)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -448,6 +1270,344 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
 </context>
 <context>
+    <name>ridescope::LabellingCandidateModel</name>
+    <message>
+        <source>%1 by %2 at %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A label away from every candidate window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold and flagged by the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flagged by the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Above the service-load threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>x2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak angular wheel acceleration (eq. 4.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standardised peak-to-peak suspension travel velocity (eq. 4.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The class the current model predicts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The model&apos;s score of its class minus the next best</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingController</name>
+    <message>
+        <source>bundled model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no labels file: choose one with Save labels as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No analysed ride is open to detect its special events again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n label</numerusform>
+            <numerusform>%n labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n ride(s)</source>
+        <translation>
+            <numerusform>%n ride</numerusform>
+            <numerusform>%n rides</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 was not opened from a file: only a ride file can be labelled (its labels name the file and its sha256).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label(s) are shown read-only and are not attached to the changed file.</source>
+        <translation>
+            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label is shown read-only and is not attached to the changed file.</numerusform>
+            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n labels are shown read-only and are not attached to the changed file.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No candidates: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 candidates, %2 labelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This ride&apos;s labels are read-only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a candidate or place the cursor on the plots first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relabel %1 s as %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label %1 s as %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the label at %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Changed a label of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Service load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a service load (0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mild</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a mild special event (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Severe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Label the selected window a severe special event (2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove the label of the selected window (Delete)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The next candidate (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The previous candidate (P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo: %1 (Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo: %1 (Ctrl+Shift+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open labels…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save labels &amp;as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use impact &amp;model…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classify the candidates with a saved impact model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Train classifier…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-validate and train an impact classifier on the labels (Ctrl+T)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save labels as</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save labels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use impact model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Impact models (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::LabellingDock</name>
+    <message>
+        <source>Label the changed file anew</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review queue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ride:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels file:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>your name or initials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recorded with every label you set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Author:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>z ≥ </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A window is a candidate when x1 or x2 reaches this many standard deviations, or when the model classifies it as a special event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Candidates:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Windows not labelled yet first, those the model is least certain about first</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::LoadRideTask</name>
     <message>
         <source>Loading %1</source>
@@ -486,10 +1646,6 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
     <message>
         <source>&amp;Load layout…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Export plots as image…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -614,19 +1770,7 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Export plots</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Cannot export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 could not be written.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -709,6 +1853,102 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>%1: %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cannot open the workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot map channels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;report…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>HTML report (*.html);;PDF report (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot export the report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report of the active ride&apos;s analysis: profile, figures, vehicle, tuning and input hashes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open fl&amp;eet…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open fleet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fleet summary (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the fleet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fleet window of a fleet.json written by ridescope fleet, with the vehicles of its store</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Map channels…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Renames and converts the logger&apos;s channels onto the canonical ones; the next file of the logger opens mapped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Compare rides…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draws each open ride shifted by a time or distance offset, to compare rides side by side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The active ride has no analysis yet: Ride → Estimate customer loads first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a report is written as .html or .pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ridescope::MassView</name>
@@ -738,6 +1978,17 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>Mass [kg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::PersonaScatterView</name>
+    <message>
+        <source>persona %1 (%2 vehicles)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cluster centres</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -943,6 +2194,13 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>%1 %4 to %2 %4 (%3 %4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ridescope::ReadGpsTask</name>
+    <message>
+        <source>Reading %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1339,442 +2597,6 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
 </context>
 <context>
-    <name>ImpactClassNames</name>
-    <message>
-        <source>Service load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mild event</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Severe event</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>service</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>mild</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>severe</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Service loads</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mild special events</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Severe special events</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#1 Logistic regression</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#2 Decision tree</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#3 Linear discriminant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#4 Quadratic discriminant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#5 Naive Bayes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#6 SVM (linear)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#7 k nearest neighbours</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#8 SVM (quadratic)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#9 SVM (Gaussian)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ridescope::DecisionSurfaceView</name>
-    <message>
-        <source>x1 (angular wheel acceleration, standardised)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>x2 (suspension travel velocity, standardised)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Misclassified (cross-validation)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>x1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>x2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ridescope::LabellingCandidateModel</name>
-    <message>
-        <source>%1 by %2 at %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A label away from every candidate window</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Above the service-load threshold and flagged by the model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Flagged by the model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Above the service-load threshold</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Time [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>x1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>x2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Confidence</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Standardised peak-to-peak angular wheel acceleration (eq. 4.8)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Standardised peak-to-peak suspension travel velocity (eq. 4.8)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The class the current model predicts</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The model&apos;s score of its class minus the next best</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ridescope::LabellingController</name>
-    <message>
-        <source>bundled model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Not read: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no labels file: choose one with Save labels as…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No analysed ride is open to detect its special events again</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Not saved: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saving…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saved: %1 of %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%n label(s)</source>
-        <translation>
-            <numerusform>%n label</numerusform>
-            <numerusform>%n labels</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%n ride(s)</source>
-        <translation>
-            <numerusform>%n ride</numerusform>
-            <numerusform>%n rides</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>%1 was not opened from a file: only a ride file can be labelled (its labels name the file and its sha256).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label(s) are shown read-only and are not attached to the changed file.</source>
-        <translation>
-            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n label is shown read-only and is not attached to the changed file.</numerusform>
-            <numerusform>%1 has changed since it was labelled (its sha256 is now %2…, the labels are of %3…). Its %n labels are shown read-only and are not attached to the changed file.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>No candidates: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 candidates, %2 labelled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This ride&apos;s labels are read-only</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Select a candidate or place the cursor on the plots first</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Relabel %1 s as %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label %1 s as %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove the label at %1 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Changed a label of %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Service load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label the selected window a service load (0)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mild</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label the selected window a mild special event (1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Severe</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Label the selected window a severe special event (2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove label</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove the label of the selected window (Delete)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Next</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The next candidate (N)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Previous</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The previous candidate (P)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Undo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Redo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Undo: %1 (Ctrl+Z)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Nothing to undo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Redo: %1 (Ctrl+Shift+Z)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Nothing to redo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Open labels…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save labels &amp;as…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Use impact &amp;model…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Classify the candidates with a saved impact model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Train classifier…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cross-validate and train an impact classifier on the labels (Ctrl+T)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open labels</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Labels (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot open labels</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save labels as</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Labels (*.json)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot save labels</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Use impact model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Impact models (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot use the model</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ridescope::LabellingDock</name>
-    <message>
-        <source>Label the changed file anew</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Review queue</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ride:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Labels file:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>your name or initials</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recorded with every label you set</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Author:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>z ≥ </source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A window is a candidate when x1 or x2 reaches this many standard deviations, or when the model classifies it as a special event</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Candidates:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Windows not labelled yet first, those the model is least certain about first</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>ridescope::TrainTask</name>
     <message>
         <source>Training %1</source>
@@ -1950,70 +2772,109 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
 </context>
 <context>
-    <name>ridescope::GpsOffsetDialog</name>
+    <name>ridescope::WorkspaceController</name>
     <message>
-        <source>Attach GPS track</source>
+        <source>%1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1: %2 fixes from %3</source>
+        <source>%1: the ride&apos;s file is missing; it was not opened</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The ride and the track both carry UTC times: an offset of 0 s aligns them; another offset corrects a clock that is off.</source>
+        <source>%1: the file changed since the workspace was saved (sha256 %2 then); it was not opened</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The ride carries no absolute time: the offset is the ride time of the track&apos;s first fix.</source>
+        <source>%1 opened with the channel map of logger %2, which the workspace did not use</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Matching the GPS speed to the ride&apos;s speed suggests %1 s (r = %2, rms %3 m/s over %4 s).</source>
+        <source>%1: the channel map of logger %2 is no longer saved</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The GPS speed could not be matched to the ride&apos;s speed (no speed channel v, or too little overlap).</source>
+        <source>%1: layout: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source> s</source>
+        <source>%1 has no channel %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Offset:</source>
+        <source>Workspace not fully restored</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Use the suggested offset</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ridescope::GpsAttachController</name>
-    <message>
-        <source>A GPS track is attached to a ride as it was loaded; attach it there and estimate again.</source>
+        <source>Not everything of the workspace could be restored.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The ride was closed.</source>
+        <source>The workspace could not be saved: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 attached: %2 fixes at an offset of %3 s</source>
+        <source>Restore the workspace?</source>
         <translation type="unfinished"></translation>
     </message>
-</context>
-<context>
-    <name>ridescope::ReadGpsTask</name>
     <message>
-        <source>Reading %1</source>
+        <source>ridescope did not close properly last time. Restore the workspace it saved automatically?</source>
         <translation type="unfinished"></translation>
     </message>
-</context>
-<context>
-    <name>ridescope::AttachGpsTask</name>
     <message>
-        <source>Attaching %1</source>
+        <source>Cannot restore the workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save workspace &amp;as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open wor&amp;kspace…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recent workspa&amp;ces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspaces (*.rsw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Workspaces (*.rsw);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle &amp;file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicles (*.json);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
