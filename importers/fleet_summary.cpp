@@ -111,20 +111,39 @@ QJsonObject rainflowTargetsJson(const std::vector<VehicleAggregate>& vehicles, c
                                 const FleetSummaryOptions& options) {
   QJsonObject out;
   for (const auto& [name, bins] : layout.rainflow) {
+    const auto cells = static_cast<std::size_t>(bins.bins * bins.bins);
+    // The cells some vehicle has cycles in: every other cell's quantile is 0, as that of
+    // zeros scaled is, so only these are taken over the vehicles.
+    std::vector<char> used(cells, 0);
+    for (const VehicleAggregate& v : vehicles) {
+      const auto it = v.half_cycles.find(name);
+      if (v.distance_mm <= 0 || it == v.half_cycles.end()) continue;
+      for (std::size_t c = 0; c < cells && c < it->second.size(); ++c) {
+        if (it->second[c] != 0) used[c] = 1;
+      }
+    }
+    std::vector<std::size_t> columns;
+    for (std::size_t c = 0; c < cells; ++c) {
+      if (used[c]) columns.push_back(c);
+    }
     std::vector<std::vector<double>> rows;
     for (const VehicleAggregate& v : vehicles) {
       if (v.distance_mm <= 0) continue;
-      std::vector<double> cycles(static_cast<std::size_t>(bins.bins * bins.bins), 0.0);
+      std::vector<double> cycles(columns.size(), 0.0);
       const auto it = v.half_cycles.find(name);
       if (it != v.half_cycles.end()) {
-        for (std::size_t c = 0; c < cycles.size() && c < it->second.size(); ++c) {
-          cycles[c] = static_cast<double>(it->second[c]) / kStoreHalfCyclesPerCycle;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+          if (columns[c] < it->second.size()) cycles[c] = static_cast<double>(it->second[columns[c]]) / kStoreHalfCyclesPerCycle;
         }
       }
       rows.push_back(fleet::scaledToTarget(cycles, static_cast<double>(v.distance_mm) / 1e6, options.target_km));
     }
     if (rows.empty()) continue;
-    const std::vector<double> target = fleet::binwiseQuantile(rows, options.rainflow_quantile);
+    std::vector<double> target(cells, 0.0);
+    if (!columns.empty()) {
+      const std::vector<double> quantiles = fleet::binwiseQuantile(rows, options.rainflow_quantile);
+      for (std::size_t c = 0; c < columns.size(); ++c) target[columns[c]] = quantiles[c];
+    }
     QJsonArray matrix;
     for (int i = 0; i < bins.bins; ++i) {
       QJsonArray row;
