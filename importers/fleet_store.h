@@ -67,7 +67,8 @@ struct FleetLayout {
 class FleetStore {
  public:
   // `url`: "sqlite:PATH" or "postgresql://USER[:PASSWORD]@HOST[:PORT]/DBNAME". Creates the
-  // schema where it is missing. Throws FleetStoreError.
+  // schema where it is missing. Throws FleetStoreError, also for a store of another schema
+  // version (naming the URL and the version).
   explicit FleetStore(const QString& url);
   ~FleetStore();
   FleetStore(const FleetStore&) = delete;
@@ -82,12 +83,16 @@ class FleetStore {
 
   // Adds the profile to vehicle `vehicle_id` with its grouping fields. false: a profile of
   // the same input_sha256 is in the store already, and nothing was added. Throws
-  // FleetProfileRefused (nothing added) or FleetStoreError.
+  // FleetProfileRefused (nothing added) or FleetStoreError. Within a transaction the
+  // histograms and matrices of profiles of one vehicle ingested one after the other are
+  // summed into one group, written when another vehicle's profile comes or at the commit;
+  // without one, each ingest is a transaction of its own.
   bool ingest(const FleetProfile& profile, const std::string& vehicle_id,
               const std::map<std::string, std::string>& fields);
 
   // The vehicles of the profiles `only` (input_sha256; nullopt: the whole store), merged by
-  // GROUP BY, in vehicle_id order (bytewise).
+  // GROUP BY, in vehicle_id order (bytewise). A group of which `only` has some profiles but
+  // not all is first split into one group a profile (a write to the store).
   std::vector<VehicleAggregate> vehicles(const std::optional<std::vector<std::string>>& only) const;
 
   FleetLayout layout() const;

@@ -191,10 +191,95 @@ TEST_P(FleetStoreTest, RefusesOtherEdgesOtherBinsAndAContradictingFieldAndAddsNo
   EXPECT_EQ(store.profileCount(), 1);
 }
 
+// Profiles ingested in one transaction are kept summed by vehicle; a run that takes some of
+// them gets exactly those, summed here by hand.
+TEST_P(FleetStoreTest, ARunOfSomeOfTheProfilesIngestedTogetherGetsExactlyThose) {
+  FleetProfile p1 = profile("a", 1'000'000, 100'000'000);
+  p1.class_distance_mm = {{"A", 1000}};
+  p1.time_at_level["v_mps"] = speedLevels({1, 2, 0});
+  p1.rainflow["FYZ_rr"] = matrix({{0, 1, 4}, {2, 3, 1}});
+  FleetProfile p2 = profile("b", 2'000'000, 200'000'000);
+  p2.class_distance_mm = {{"A", 20}, {"B", 300}};
+  p2.time_at_level["v_mps"] = speedLevels({0, 5, 7});
+  p2.rainflow["FYZ_rr"] = matrix({{0, 1, 6}});
+  FleetProfile p3 = profile("c", 4'000'000, 400'000'000);
+  p3.class_distance_mm = {{"B", 5}};
+  p3.time_at_level["v_mps"] = speedLevels({9, 0, 1});
+  p3.rainflow["FYZ_rr"] = matrix({{1, 1, 2}, {2, 3, 3}});
+  FleetProfile q1 = profile("d", 8'000'000, 800'000'000);
+  q1.rainflow["FYZ_rr"] = matrix({{3, 3, 8}});
+  {
+    FleetStore store(url_);
+    store.begin();
+    ASSERT_TRUE(store.ingest(p1, "A", {}));
+    ASSERT_TRUE(store.ingest(p2, "A", {}));
+    ASSERT_TRUE(store.ingest(p3, "A", {}));
+    ASSERT_TRUE(store.ingest(q1, "B", {}));
+    store.commit();
+  }
+  auto cells = [](std::initializer_list<std::pair<int, std::int64_t>> nonzero) {
+    std::vector<std::int64_t> m(16, 0);
+    for (const auto& [cell, n] : nonzero) m[static_cast<std::size_t>(cell)] = n;
+    return m;
+  };
+  FleetStore store(url_);
+  for (int pass = 0; pass < 2; ++pass) {  // the second reads the store as the first left it
+    const auto only2 = store.vehicles(std::vector<std::string>{p2.input_sha256});
+    ASSERT_EQ(only2.size(), 1U);
+    EXPECT_EQ(only2[0].profiles, 1);
+    EXPECT_EQ(only2[0].distance_mm, 2'000'000);
+    EXPECT_EQ(only2[0].class_distance_mm, (std::map<std::string, std::int64_t>{{"A", 20}, {"B", 300}}));
+    EXPECT_EQ(only2[0].seconds_us_at_level.at("v_mps"), (std::vector<std::int64_t>{0, 5, 7}));
+    EXPECT_EQ(only2[0].half_cycles.at("FYZ_rr"), cells({{0 * 4 + 1, 6}}));
+
+    const auto others = store.vehicles(std::vector<std::string>{p1.input_sha256, p3.input_sha256, q1.input_sha256});
+    ASSERT_EQ(others.size(), 2U);
+    EXPECT_EQ(others[0].vehicle_id, "A");
+    EXPECT_EQ(others[0].profiles, 2);
+    EXPECT_EQ(others[0].distance_mm, 5'000'000);
+    EXPECT_EQ(others[0].class_distance_mm, (std::map<std::string, std::int64_t>{{"A", 1000}, {"B", 5}}));
+    EXPECT_EQ(others[0].seconds_us_at_level.at("v_mps"), (std::vector<std::int64_t>{10, 2, 1}));
+    EXPECT_EQ(others[0].half_cycles.at("FYZ_rr"), cells({{0 * 4 + 1, 4}, {1 * 4 + 1, 2}, {2 * 4 + 3, 4}}));
+    EXPECT_EQ(others[1].half_cycles.at("FYZ_rr"), cells({{3 * 4 + 3, 8}}));
+
+    const auto all = store.vehicles(std::nullopt);
+    ASSERT_EQ(all.size(), 2U);
+    EXPECT_EQ(all[0].profiles, 3);
+    EXPECT_EQ(all[0].class_distance_mm, (std::map<std::string, std::int64_t>{{"A", 1020}, {"B", 305}}));
+    EXPECT_EQ(all[0].seconds_us_at_level.at("v_mps"), (std::vector<std::int64_t>{10, 7, 8}));
+    EXPECT_EQ(all[0].half_cycles.at("FYZ_rr"), cells({{0 * 4 + 1, 10}, {1 * 4 + 1, 2}, {2 * 4 + 3, 4}}));
+    EXPECT_EQ(all[1].profiles, 1);
+  }
+  EXPECT_EQ(store.profileCount(), 4);
+}
+
+// What a rolled-back run ingested is not in the store, and the store takes profiles of
+// another layout after it.
+TEST_P(FleetStoreTest, ARolledBackRunLeavesNothing) {
+  FleetStore store(url_);
+  store.begin();
+  FleetProfile p = profile("e", 1000, 1000);
+  p.time_at_level["v_mps"] = speedLevels({1, 2});
+  ASSERT_TRUE(store.ingest(p, "V", {{"region", "EU"}}));
+  store.rollback();
+  EXPECT_EQ(store.profileCount(), 0);
+  EXPECT_TRUE(store.vehicles(std::nullopt).empty());
+  EXPECT_TRUE(store.layout().level_edges.empty());
+  FleetProfile other = profile("f", 2000, 2000);
+  other.time_at_level["v_mps"] = speedLevels({1, 2, 3});
+  EXPECT_TRUE(store.ingest(other, "V", {{"region", "US"}}));
+  const auto v = store.vehicles(std::nullopt);
+  ASSERT_EQ(v.size(), 1U);
+  EXPECT_EQ(v[0].seconds_us_at_level.at("v_mps"), (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(v[0].fields.at("region"), "US");
+}
+
 INSTANTIATE_TEST_SUITE_P(Databases, FleetStoreTest, ::testing::Values("sqlite", "postgresql"),
                          [](const auto& info) { return std::string(info.param); });
 
-// Random profiles of 12 vehicles into both databases: the same aggregates to the last unit.
+// Random profiles of 12 vehicles into both databases in two runs, a vehicle's profiles often
+// one after the other: the same aggregates to the last unit, and those of every other
+// profile the sums done here.
 TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
   QTemporaryDir dir;
   const QString pg = freshPostgresDatabase();
@@ -203,7 +288,14 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
   FleetStore postgres(pg);
   std::mt19937_64 rng(5);
   std::vector<std::string> run;
+  std::map<std::string, std::vector<std::int64_t>> run_cells;  // by vehicle, summed here
+  std::map<std::string, std::int64_t> run_distance;
+  std::string vehicle = "veh-0";
   for (int i = 0; i < 60; ++i) {
+    if (i == 0 || i == 30) {
+      sqlite.begin();
+      postgres.begin();
+    }
     char sha[65];
     std::snprintf(sha, sizeof sha, "%064x", i + 1);
     FleetProfile p;
@@ -219,15 +311,32 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
     std::sort(rf.cells.begin(), rf.cells.end(), [](const auto& x, const auto& y) { return std::pair(x.from, x.to) < std::pair(y.from, y.to); });
     rf.cells.erase(std::unique(rf.cells.begin(), rf.cells.end(), [](const auto& x, const auto& y) { return x.from == y.from && x.to == y.to; }), rf.cells.end());
     p.rainflow["FYZ_rr"] = rf;
-    const std::string vehicle = "veh-" + std::to_string(rng() % 12);
+    if (rng() % 3 == 0) vehicle = "veh-" + std::to_string(rng() % 12);
     ASSERT_TRUE(sqlite.ingest(p, vehicle, {{"region", vehicle.back() % 2 ? "EU" : "US"}}));
     ASSERT_TRUE(postgres.ingest(p, vehicle, {{"region", vehicle.back() % 2 ? "EU" : "US"}}));
-    if (i % 2 == 0) run.push_back(p.input_sha256);
+    if (i % 2 == 0) {
+      run.push_back(p.input_sha256);
+      auto& m = run_cells[vehicle];
+      m.resize(16, 0);
+      for (const auto& c : rf.cells) m[static_cast<std::size_t>(c.from * 4 + c.to)] += c.half_cycles;
+      run_distance[vehicle] += p.distance_mm;
+    }
+    if (i == 29 || i == 59) {
+      sqlite.commit();
+      postgres.commit();
+    }
   }
   for (const auto& only : {std::optional<std::vector<std::string>>{}, std::optional<std::vector<std::string>>{run}}) {
     const auto a = sqlite.vehicles(only);
     const auto b = postgres.vehicles(only);
     ASSERT_EQ(a.size(), b.size());
+    if (only) {
+      ASSERT_EQ(a.size(), run_cells.size());
+      for (const VehicleAggregate& v : a) {
+        EXPECT_EQ(v.half_cycles.at("FYZ_rr"), run_cells.at(v.vehicle_id)) << v.vehicle_id;
+        EXPECT_EQ(v.distance_mm, run_distance.at(v.vehicle_id)) << v.vehicle_id;
+      }
+    }
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].vehicle_id, b[i].vehicle_id);
       EXPECT_EQ(a[i].profiles, b[i].profiles);
@@ -241,6 +350,64 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
       EXPECT_EQ(a[i].fields, b[i].fields);
     }
   }
+}
+
+// A store of another schema version is refused with its file and version named: one made
+// before the version was kept (one row per profile and rainflow cell) and one of a later
+// version.
+TEST(FleetStoreSchema, AStoreOfAnotherSchemaVersionIsRefusedNamingTheFileAndTheVersion) {
+  QTemporaryDir dir;
+  const QString old_path = dir.filePath(QStringLiteral("old.sqlite"));
+  {
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("fleet-test-old"));
+    db.setDatabaseName(old_path);
+    ASSERT_TRUE(db.open());
+    QSqlQuery q(db);
+    for (const char* sql : {"CREATE TABLE fleet_meta (key VARCHAR(200) PRIMARY KEY, value TEXT NOT NULL)",
+                            "CREATE TABLE vehicles (vehicle_id VARCHAR(200) PRIMARY KEY)",
+                            "CREATE TABLE profiles (input_sha256 VARCHAR(64) PRIMARY KEY, profile_id BIGINT NOT NULL UNIQUE, "
+                            "vehicle_id VARCHAR(200) NOT NULL, software_version TEXT NOT NULL, duration_us BIGINT NOT NULL, "
+                            "distance_mm BIGINT NOT NULL, mass_kg DOUBLE PRECISION, hp_mm BIGINT, hn_mm BIGINT, "
+                            "curviness_urad BIGINT, mild_events BIGINT, severe_events BIGINT)",
+                            "CREATE TABLE profile_rainflow (profile_id BIGINT NOT NULL, component VARCHAR(64) NOT NULL, "
+                            "from_bin INTEGER NOT NULL, to_bin INTEGER NOT NULL, half_cycles BIGINT NOT NULL)",
+                            "INSERT INTO profiles VALUES ('" "0000000000000000000000000000000000000000000000000000000000000001"
+                            "', 1, 'V', 'x', 1, 1, NULL, NULL, NULL, NULL, NULL, NULL)"}) {
+      ASSERT_TRUE(q.exec(QString::fromLatin1(sql))) << sql;
+    }
+    db.close();
+  }
+  QSqlDatabase::removeDatabase(QStringLiteral("fleet-test-old"));
+  auto refusal = [](const QString& url) {
+    try {
+      FleetStore store(url);
+    } catch (const FleetStoreError& e) {
+      return std::string(e.what());
+    }
+    return std::string("opened");
+  };
+  const std::string old = refusal(QStringLiteral("sqlite:") + old_path);
+  EXPECT_NE(old.find(old_path.toStdString()), std::string::npos) << old;
+  EXPECT_NE(old.find("schema version 1;"), std::string::npos) << old;
+  EXPECT_NE(old.find("reads version 2"), std::string::npos) << old;
+
+  const QString newer_path = dir.filePath(QStringLiteral("newer.sqlite"));
+  { FleetStore store(QStringLiteral("sqlite:") + newer_path); }
+  {
+    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("fleet-test-newer"));
+    db.setDatabaseName(newer_path);
+    ASSERT_TRUE(db.open());
+    QSqlQuery q(db);
+    ASSERT_TRUE(q.exec(QStringLiteral("SELECT value FROM fleet_meta WHERE key = 'schema_version'")));
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toString(), QStringLiteral("2"));
+    q.finish();
+    ASSERT_TRUE(q.exec(QStringLiteral("UPDATE fleet_meta SET value = '3' WHERE key = 'schema_version'")));
+    db.close();
+  }
+  QSqlDatabase::removeDatabase(QStringLiteral("fleet-test-newer"));
+  const std::string newer = refusal(QStringLiteral("sqlite:") + newer_path);
+  EXPECT_NE(newer.find(newer_path.toStdString() + ": a fleet store of schema version 3;"), std::string::npos) << newer;
 }
 
 TEST(FleetStoreUrl, AnUnknownSchemeOrAnUnreachableServerIsAnErrorNamingTheUrl) {
