@@ -481,7 +481,7 @@ void LabellingController::label(impact::ImpactClass c) {
   if (row < 0) {
     // No candidate selected: the strongest window holding the plots' cursor.
     const OpenRide* open = rides_->find(ride_id_);
-    const double t = plots_ ? loadview::timeOf(*open, plots_->xAxisMode(), plots_->cursorX()) : std::nan("");
+    const double t = plots_ && open ? plots_->rideTime(ride_id_, plots_->cursorX()) : std::nan("");  // the ride's own time
     if (!std::isfinite(t)) {
       Q_EMIT message(tr("Select a candidate or place the cursor on the plots first"));
       return;
@@ -581,13 +581,12 @@ void LabellingController::onRowChanged(int row) {
 void LabellingController::focusTime(double t_s) {
   const OpenRide* open = rides_->find(ride_id_);
   if (!open || !plots_) return;
-  const XAxisMode mode = plots_->xAxisMode();
   // Keep the span of time the plots show when it suits a window (2 … 30 s), else show 8 s.
   const auto [lo, hi] = plots_->xRange();
-  double span_s = loadview::timeOf(*open, mode, hi) - loadview::timeOf(*open, mode, lo);
+  double span_s = plots_->rideTime(ride_id_, hi) - plots_->rideTime(ride_id_, lo);
   if (!std::isfinite(span_s) || span_s < 2.0 || span_s > 30.0) span_s = 8.0;
-  plots_->setXRange(loadview::xOf(*open, mode, t_s - 0.5 * span_s), loadview::xOf(*open, mode, t_s + 0.5 * span_s));
-  plots_->setCursorX(loadview::xOf(*open, mode, t_s));
+  plots_->setXRange(plots_->plotX(ride_id_, t_s - 0.5 * span_s), plots_->plotX(ride_id_, t_s + 0.5 * span_s));
+  plots_->setCursorX(plots_->plotX(ride_id_, t_s));
 }
 
 // --- actions ---------------------------------------------------------------------------------

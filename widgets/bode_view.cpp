@@ -182,7 +182,12 @@ BodeView::BodeView(const PlotArea* plots, const RideCollection* rides, QWidget* 
     mode_labels_.append(label);
   }
 
-  if (plots_) connect(plots_, &PlotArea::cursorMoved, this, &BodeView::followCursor);
+  if (plots_) {
+    connect(plots_, &PlotArea::cursorMoved, this, &BodeView::followCursor);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id == ride_id_) followCursor();
+    });
+  }
   if (rides_) {
     connect(rides_, &RideCollection::rideRemoved, this, [this](int id) {
       if (id == ride_id_) setRide(0);
@@ -261,7 +266,7 @@ void BodeView::followCursor() {
   const double x = plots_ ? plots_->cursorX() : kNaN;
   double v_mps = kNaN;
   if (open && std::isfinite(x)) {
-    const double t = loadview::timeOf(*open, plots_->xAxisMode(), x);
+    const double t = plots_->rideTime(ride_id_, x);  // the ride's own time at the cursor
     const RideAnalysis* analysis = open->analysis.get();
     if (analysis && analysis->result.roughness) {
       for (const road::RoughnessWindow& w : analysis->result.roughness->windows) {

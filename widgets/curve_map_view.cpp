@@ -385,6 +385,9 @@ CurveMapView::CurveMapView(PlotArea* plots, const RideCollection* rides, QWidget
   if (plots_) {
     connect(plots_, &PlotArea::cursorMoved, this, &CurveMapView::followCursor);
     connect(plots_, &PlotArea::xAxisModeChanged, this, &CurveMapView::followCursor);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id == ride_id_) followCursor();
+    });
   }
   if (rides_) {
     connect(rides_, &RideCollection::rideRemoved, this, [this](int id) {
@@ -780,7 +783,7 @@ void CurveMapView::followCursor() {
   marker_->setVisible(false);
   const OpenRide* open = openRide();
   if (open && plots_ && track_.size() >= 2) {
-    const double t = loadview::timeOf(*open, plots_->xAxisMode(), plots_->cursorX());
+    const double t = plots_->rideTime(ride_id_, plots_->cursorX());  // the ride's own time
     if (std::isfinite(t) && t >= track_.front().t_s && t <= track_.back().t_s) {
       const auto hi = std::lower_bound(track_.begin(), track_.end(), t,
                                        [](const TrackPoint& p, double x) { return p.t_s < x; });
@@ -820,7 +823,7 @@ void CurveMapView::clickedAt(const QPointF& pos) {
   const OpenRide* open = openRide();
   const std::optional<std::size_t> fix = fixNear(pos);
   if (!open || !fix || !plots_) return;
-  plots_->setCursorX(loadview::xOf(*open, plots_->xAxisMode(), track_[*fix].t_s));
+  plots_->setCursorX(plots_->plotX(ride_id_, track_[*fix].t_s));
 }
 
 std::vector<std::size_t> CurveMapView::fixesBetween(double t0_s, double t1_s) const {
@@ -995,8 +998,7 @@ void CurveMapView::showCurve(int curve_id) {
 
   // The plots select the curve's time span and zoom to it.
   if (plots_) {
-    const XAxisMode mode = plots_->xAxisMode();
-    const double x0 = loadview::xOf(*open, mode, e->t_start_s), x1 = loadview::xOf(*open, mode, e->t_end_s);
+    const double x0 = plots_->plotX(ride_id_, e->t_start_s), x1 = plots_->plotX(ride_id_, e->t_end_s);
     if (std::isfinite(x0) && std::isfinite(x1) && x1 > x0) {
       plots_->setSelection(x0, x1);
       const double margin = 0.5 * (x1 - x0);

@@ -79,6 +79,11 @@ EstimatorView::EstimatorView(const PlotArea* plots, const RideCollection* rides,
     connect(plots_, &PlotArea::cursorMoved, this, &EstimatorView::followCursor);
     connect(plots_, &PlotArea::selectionChanged, this, &EstimatorView::followRange);
     connect(plots_, &PlotArea::selectionCleared, this, &EstimatorView::followRange);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id != ride_id_) return;
+      followRange();
+      followCursor();
+    });
     connect(plots_, &PlotArea::xAxisModeChanged, this, [this](XAxisMode mode) {
       mode_ = mode;
       refresh();
@@ -135,6 +140,8 @@ void EstimatorView::fitX() {
   if (!found || rects_.isEmpty()) return;
   rects_.front()->axis(QCPAxis::atBottom)->setRange(all);
 }
+
+double EstimatorView::fromPlotsX(double plots_x) const { return plots_ ? plots_->rideX(ride_id_, plots_x) : plots_x; }
 
 QString EstimatorView::xAxisLabel() const {
   return mode_ == XAxisMode::Distance ? tr("Distance [m]") : tr("Time [s]");

@@ -50,8 +50,10 @@ class EstimatorView : public QWidget {
   void setPlaceholder(const QString& text);  // empty: the plot is shown
   void fitX();
   // A view drawn over another x than the plots' (e.g. distance in km whatever the plots
-  // show) maps the plots' x (cursor, selected range) to its own, and names its x axis.
-  virtual double fromPlotsX(double plots_x) const { return plots_x; }
+  // show) maps the plots' x (cursor, selected range) to its own, and names its x axis. By
+  // default the ride's own x (PlotArea::rideX: plot x − the ride's comparison offset).
+  virtual double fromPlotsX(double plots_x) const;
+  const PlotArea* plots() const { return plots_; }
   virtual QString xAxisLabel() const;
 
  private:

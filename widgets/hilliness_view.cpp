@@ -158,7 +158,7 @@ QString HillinessView::xAxisLabel() const { return tr("Distance [km]"); }
 double HillinessView::fromPlotsX(double plots_x) const {
   const OpenRide* open = rides() ? rides()->find(ride()) : nullptr;
   if (!open || t_s_.empty() || !std::isfinite(plots_x)) return kNaN;
-  const double t = loadview::timeOf(*open, xAxisMode(), plots_x);
+  const double t = plots() ? plots()->rideTime(ride(), plots_x) : loadview::timeOf(*open, xAxisMode(), plots_x);
   return interpolate(t_s_, x_m_, t) / 1000.0;
 }
 

@@ -13,6 +13,9 @@ LabellingMarkers::LabellingMarkers(PlotArea* plots, const RideCollection* rides,
     : QObject(parent), plots_(plots), rides_(rides) {
   connect(plots_, &PlotArea::tracesChanged, this, &LabellingMarkers::rebuild);
   connect(plots_, &PlotArea::xAxisModeChanged, this, &LabellingMarkers::rebuild);
+  connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+    if (id == ride_id_) rebuild();
+  });
   // A plot removed without a signal (PlotArea::clear of empty plots) takes its axis rect
   // with it: draw nothing on a rect that is gone.
   connect(plots_->customPlot(), &QCustomPlot::beforeReplot, this, [this] {
@@ -79,7 +82,7 @@ bool LabellingMarkers::stale() const {
 double LabellingMarkers::xOf(double t_s) const {
   const OpenRide* open = rides_ ? rides_->find(ride_id_) : nullptr;
   if (!open) return plots_->xAxisMode() == XAxisMode::Time ? t_s : std::nan("");
-  return loadview::xOf(*open, plots_->xAxisMode(), t_s);
+  return plots_->plotX(ride_id_, t_s);  // drawn where the ride is drawn, at its offset
 }
 
 void LabellingMarkers::clearItems() {

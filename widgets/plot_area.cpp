@@ -1,6 +1,7 @@
 #include "widgets/plot_area.h"
 
 #include "widgets/figure_export.h"
+#include "widgets/load_view_support.h"
 #include "widgets/plot_area_private.h"
 #include "widgets/ride_collection.h"
 
@@ -560,6 +561,20 @@ PlotArea::RideOffset PlotArea::rideOffset(int ride_id) const {
 double PlotArea::xOffset(int ride_id) const {
   const RideOffset offset = rideOffset(ride_id);
   return mode_ == XAxisMode::Time ? offset.time_s : offset.distance_m;
+}
+
+double PlotArea::rideX(int ride_id, double plot_x) const { return plot_x - xOffset(ride_id); }
+
+double PlotArea::rideTime(int ride_id, double plot_x) const {
+  const OpenRide* open = rides_ ? rides_->find(ride_id) : nullptr;
+  if (!open) return kNaN;
+  return loadview::timeOf(*open, mode_, rideX(ride_id, plot_x));
+}
+
+double PlotArea::plotX(int ride_id, double t_s) const {
+  const OpenRide* open = rides_ ? rides_->find(ride_id) : nullptr;
+  if (!open) return kNaN;
+  return loadview::xOf(*open, mode_, t_s) + xOffset(ride_id);
 }
 
 QStringList PlotArea::replaceRide(int old_id, int new_id, const QHash<QString, QString>& renamed) {

@@ -87,6 +87,16 @@ class PlotArea : public QWidget {
   RideOffset rideOffset(int ride_id) const;
   // The ride's offset along the current x-axis (0 for a ride without one).
   double xOffset(int ride_id) const;
+  // The one mapping between the plots' x and a ride's own clock, for every view that shows
+  // a ride's data at the cursor or over the selected range (rainflow, curve map, road PSD,
+  // labels, slope, mass, hilliness, transfer functions): rideX is the ride's own x on the
+  // current axis (plot x − its offset), rideTime the ride's own time there (on the
+  // distance axis the first time the ride has travelled that far; NaN for a ride that is
+  // not open, or without distance on the distance axis), plotX the plot x at which the
+  // ride's own time t_s is drawn.
+  double rideX(int ride_id, double plot_x) const;
+  double rideTime(int ride_id, double plot_x) const;
+  double plotX(int ride_id, double t_s) const;
   // Ride `new_id` takes the place of `old_id` (GPS attached, channels mapped): its traces
   // stand where the old ride's stood, by the names `renamed` gives them, at its offset; the
   // other rides' traces stay. Returns the channels the new ride lacks.

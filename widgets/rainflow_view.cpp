@@ -291,6 +291,9 @@ RainflowView::RainflowView(const PlotArea* plots, const RideCollection* rides, Q
     connect(plots_, &PlotArea::selectionCleared, this, &RainflowView::recount);
     connect(plots_, &PlotArea::cursorMoved, this, &RainflowView::updateCursor);
     connect(plots_, &PlotArea::xAxisModeChanged, this, &RainflowView::recount);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id == ride_id_ || id == comparison_) recount();
+    });
   }
   if (rides_) {
     connect(rides_, &RideCollection::rideAdded, this, &RainflowView::rebuildComparisons);
@@ -384,13 +387,13 @@ void RainflowView::recount() {
   const OpenRide* other = comparison_ == kTruth ? nullptr : rides_->find(comparison_);
   const std::shared_ptr<const Ride> ride_b = comparison_ == kTruth ? ride_a : (other ? other->ride : nullptr);
   const bool truth = comparison_ == kTruth;
-  const XAxisMode mode = plots_ ? plots_->xAxisMode() : XAxisMode::Time;
   std::optional<QPair<double, double>> range_a, range_b;
   if (const auto sel = plots_ ? plots_->selection() : std::nullopt) {
-    range_a = QPair<double, double>(loadview::timeOf(*open, mode, sel->first), loadview::timeOf(*open, mode, sel->second));
+    // Each ride's own time over the range (a ride compared at an offset: PlotArea::rideTime).
+    range_a = QPair<double, double>(plots_->rideTime(ride_id_, sel->first), plots_->rideTime(ride_id_, sel->second));
     if (other) {
-      range_b = QPair<double, double>(loadview::timeOf(*other, mode, sel->first),
-                                      loadview::timeOf(*other, mode, sel->second));
+      range_b = QPair<double, double>(plots_->rideTime(comparison_, sel->first),
+                                      plots_->rideTime(comparison_, sel->second));
     } else {
       range_b = range_a;
     }
@@ -600,7 +603,7 @@ void RainflowView::updateCursor() {
   const OpenRide* open = rides_ ? rides_->find(ride_id_) : nullptr;
   if (open && plots_ && std::isfinite(plots_->cursorX())) {
     if (const Channel* ch = open->ride->find(loads::kLoadComponentNames[component_])) {
-      cursor_level_ = loadview::valueAt(*ch, loadview::timeOf(*open, plots_->xAxisMode(), plots_->cursorX()));
+      cursor_level_ = loadview::valueAt(*ch, plots_->rideTime(ride_id_, plots_->cursorX()));
     }
   }
   const bool visible = std::isfinite(cursor_level_);

@@ -28,6 +28,9 @@ RoadClassStrip::RoadClassStrip(const PlotArea* plots, const RideCollection* ride
     connect(plots_, &PlotArea::selectionCleared, this, repaint);
     connect(plots_, &PlotArea::tracesChanged, this, repaint);
     connect(plots_, &PlotArea::xAxisModeChanged, this, &RoadClassStrip::rebuild);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id == ride_id_) rebuild();
+    });
     // The axis rect's margins settle at the plots' layout: follow every replot.
     connect(plots_->customPlot(), &QCustomPlot::afterReplot, this, repaint);
   }
@@ -50,7 +53,9 @@ void RoadClassStrip::rebuild() {
   blocks_.clear();
   const XAxisMode mode = plots_ ? plots_->xAxisMode() : XAxisMode::Time;
   for (const roadview::Window& w : windows_.all()) {
-    blocks_.append({loadview::xOf(*open, mode, w.t0_s), loadview::xOf(*open, mode, w.t1_s), w.road_class, w.index});
+    // Where the ride is drawn: at its comparison offset (PlotArea::plotX).
+    blocks_.append({plots_ ? plots_->plotX(ride_id_, w.t0_s) : loadview::xOf(*open, mode, w.t0_s),
+                    plots_ ? plots_->plotX(ride_id_, w.t1_s) : loadview::xOf(*open, mode, w.t1_s), w.road_class, w.index});
   }
   setVisible(!blocks_.isEmpty());
   update();

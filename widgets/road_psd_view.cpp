@@ -168,6 +168,11 @@ RoadPsdView::RoadPsdView(const PlotArea* plots, const RideCollection* rides, QWi
     connect(plots_, &PlotArea::cursorMoved, this, &RoadPsdView::followCursor);
     connect(plots_, &PlotArea::selectionChanged, this, &RoadPsdView::followRange);
     connect(plots_, &PlotArea::selectionCleared, this, &RoadPsdView::followRange);
+    connect(plots_, &PlotArea::rideOffsetChanged, this, [this](int id) {
+      if (id != ride_id_) return;
+      followCursor();
+      followRange();
+    });
     connect(plots_, &PlotArea::xAxisModeChanged, this, [this] {
       followCursor();
       followRange();
@@ -222,7 +227,7 @@ void RoadPsdView::followCursor() {
   shown_.reset();
   const double x = plots_ ? plots_->cursorX() : std::nan("");
   if (open && !windows_.empty() && std::isfinite(x)) {
-    shown_ = windows_.at(loadview::timeOf(*open, plots_->xAxisMode(), x));
+    shown_ = windows_.at(plots_->rideTime(ride_id_, x));  // the ride's own time at the cursor
   }
   drawWindow();
   if (!shown_) {
@@ -285,8 +290,8 @@ void RoadPsdView::followRange() {
   double ta = -kInf, tb = kInf;
   const auto range = plots_ ? plots_->selection() : std::nullopt;
   if (open && range) {
-    ta = loadview::timeOf(*open, plots_->xAxisMode(), std::min(range->first, range->second));
-    tb = loadview::timeOf(*open, plots_->xAxisMode(), std::max(range->first, range->second));
+    ta = plots_->rideTime(ride_id_, std::min(range->first, range->second));
+    tb = plots_->rideTime(ride_id_, std::max(range->first, range->second));
   }
   const auto d = windows_.distanceIn(ta, tb);
   double total = 0.0;
