@@ -35,6 +35,11 @@ class Reader {
     if (!v.isDouble() || !std::isfinite(v.toDouble())) fail(key, "expected a number");
     return v.toDouble();
   }
+  // The number at `index` of the array at `path`; the key is spelled out only to fail.
+  double numberAt(const QJsonValue& v, const QString& path, qsizetype index) const {
+    if (!v.isDouble() || !std::isfinite(v.toDouble())) fail(path + QStringLiteral("[%1]").arg(index), "expected a number");
+    return v.toDouble();
+  }
   double number(const QJsonObject& parent, const QString& path, const QString& key) const {
     return number(parent.value(key), join(path, key));
   }
@@ -46,7 +51,8 @@ class Reader {
   std::vector<double> numbers(const QJsonObject& parent, const QString& path, const QString& key) const {
     const QJsonArray a = array(parent, path, key);
     std::vector<double> out;
-    for (qsizetype i = 0; i < a.size(); ++i) out.push_back(number(a[i], join(path, key) + QStringLiteral("[%1]").arg(i)));
+    const QString at = join(path, key);
+    for (qsizetype i = 0; i < a.size(); ++i) out.push_back(numberAt(a[i], at, i));
     return out;
   }
 
@@ -157,7 +163,7 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
         if (!rows[i].isArray() || rows[i].toArray().size() != rf.bins) r.fail(row_path, "expected bins numbers");
         const QJsonArray row = rows[i].toArray();
         for (int j = 0; j < rf.bins; ++j) {
-          const double cycles = r.number(row[j], row_path + QStringLiteral("[%1]").arg(j));
+          const double cycles = r.numberAt(row[j], row_path, j);
           if (cycles != 0.0) rf.cells.push_back({i, j, toFixed(cycles, kStoreHalfCyclesPerCycle)});
         }
       }
