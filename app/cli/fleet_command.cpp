@@ -17,6 +17,8 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 
 namespace ridescope::cli {
 namespace {
@@ -164,24 +166,35 @@ int fleetCommand(const Context& ctx) {
   const QString out_dir = a.value(QStringLiteral("--out"));
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
 
-  // Profiles are read here; ride logs are analysed on all cores.
-  std::vector<Input*> rides;
+  // Profiles are read here, on all cores (one worker a core, each taking the next file);
+  // ride logs are analysed on all cores.
+  std::vector<Input*> rides, profiles;
   for (Input& in : inputs) {
-    if (!in.path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) {
-      rides.push_back(&in);
-      continue;
-    }
-    QFile f(in.path);
-    if (!f.open(QIODevice::ReadOnly)) {
-      in.error = QStringLiteral("%1: cannot open: %2").arg(in.path, f.errorString());
-      continue;
-    }
-    const QByteArray bytes = f.readAll();
-    try {
-      in.profile = parseFleetProfile(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), in.path.toStdString());
-    } catch (const ImportError& e) {
-      in.error = QString::fromStdString(e.what());
-    }
+    (in.path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? profiles : rides).push_back(&in);
+  }
+  {
+    std::atomic<std::size_t> next{0};
+    auto read = [&profiles, &next] {
+      for (std::size_t i = next++; i < profiles.size(); i = next++) {
+        Input& in = *profiles[i];
+        QFile f(in.path);
+        if (!f.open(QIODevice::ReadOnly)) {
+          in.error = QStringLiteral("%1: cannot open: %2").arg(in.path, f.errorString());
+          continue;
+        }
+        const QByteArray bytes = f.readAll();
+        try {
+          in.profile = parseFleetProfile(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), in.path.toStdString());
+        } catch (const std::exception& e) {
+          in.error = QString::fromStdString(e.what());
+        }
+      }
+    };
+    const std::size_t workers = std::min<std::size_t>(std::max(1U, std::thread::hardware_concurrency()), profiles.size());
+    std::vector<std::thread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(read);
+    read();
+    for (std::thread& t : pool) t.join();
   }
   try {
     if (!analyseRides(ctx, rides, out_dir)) return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
