@@ -2,7 +2,8 @@
 // with SQLite): profiles of the size a 25-minute ride's has (about 800 non-zero rainflow
 // cells over the four components, 52 time-at-level bins, 9 road classes), 10 to a vehicle,
 // ingested into an SQLite file in one transaction, merged by the store's GROUP BY and
-// summarised into fleet.json with 2000 bootstrap resamples.
+// summarised into fleet.json with 2000 bootstrap resamples — the whole store's, and the
+// run's own profiles as the command selects them by default.
 
 #include "importers/fleet_store.h"
 #include "importers/fleet_summary.h"
@@ -55,7 +56,9 @@ FleetProfile syntheticProfile(int i, std::mt19937_64& rng) {
   return p;
 }
 
-void BM_FleetIngestAndSummarise(benchmark::State& state) {
+// `run`: the run's own profiles selected, as ridescope fleet does by default; else the
+// whole store, as with --all.
+void ingestAndSummarise(benchmark::State& state, bool run) {
   const int profiles = static_cast<int>(state.range(0));
   std::mt19937_64 rng(1);
   std::vector<FleetProfile> all;
@@ -68,12 +71,22 @@ void BM_FleetIngestAndSummarise(benchmark::State& state) {
       store.ingest(all[static_cast<std::size_t>(i)], "veh-" + std::to_string(i / 10), {{"region", (i / 10) % 3 ? "EU" : "US"}});
     }
     store.commit();
-    const QJsonObject fleet = fleetJson(store.vehicles(std::nullopt), store.layout(), FleetSummaryOptions{});
+    std::optional<std::vector<std::string>> only;
+    if (run) {
+      only.emplace();
+      for (const FleetProfile& p : all) only->push_back(p.input_sha256);
+    }
+    const QJsonObject fleet = fleetJson(store.vehicles(only), store.layout(), FleetSummaryOptions{});
     benchmark::DoNotOptimize(fleet);
   }
   state.counters["profiles_per_s"] = benchmark::Counter(static_cast<double>(profiles), benchmark::Counter::kIsIterationInvariantRate);
 }
+
+void BM_FleetIngestAndSummarise(benchmark::State& state) { ingestAndSummarise(state, false); }
 BENCHMARK(BM_FleetIngestAndSummarise)->Arg(1000)->Arg(10000)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_FleetIngestAndSummariseTheRun(benchmark::State& state) { ingestAndSummarise(state, true); }
+BENCHMARK(BM_FleetIngestAndSummariseTheRun)->Arg(10000)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
