@@ -116,7 +116,8 @@ TEST(MassValidation, Figure2_11ConvergesSoloAndAgainWithAPassenger) {
 // product does: the estimated slope and mass (the mass from its start value of 100 kg on
 // this 5-minute ride), the fixed bins of the tuning (F_X over ±12 kN, F_YZ over 0–24 kN),
 // the truth counted the same way. Measured with the IMU's pitch rate in the wheel loads:
-// FYZ_ft 1.052, FYZ_rr 0.896, FX_ft 1.077, FX_rr 0.828.
+// FYZ_ft 1.052, FYZ_rr 0.896, FX_ft 1.077, FX_rr 1.000 (0.828 before ω̇, T_e and p were
+// averaged within the segments of the commands, segment_mean.h).
 TEST(LoadsValidation, DISABLED_Table2_2PseudoDamageRatiosOfTheProductWithinTenPercent) {
   const ShippedRide ride = rideOf("table_2_2_mixed_ride.json");
   const std::vector<validation::DamageRow> rows =

@@ -263,8 +263,8 @@ TEST_F(WheelForceValidation, EstimatesLieOnTheInputTimeBase) {
 // Measured on this ride (the wheel force model with the true slope and mass; in brackets
 // the product's chain with the estimators' slope and mass, LoadsChain):
 //            RMS[N]        corr     d_truth/d_est
-//   FX_ft      5.4 (5.8)   0.9996   0.88 (0.86)
-//   FX_rr     33.5 (33.6)  0.986    0.63 (0.62)
+//   FX_ft      4.6 (5.1)   0.9997   0.88 (0.85)
+//   FX_rr      9.5 (9.8)   0.9989   0.90 (0.88)
 //   FY_ft      9.1         0.998
 //   FY_rr     11.1         0.998
 //   FZ_ft     65.6 (99.3)  0.980
@@ -277,16 +277,25 @@ TEST_F(WheelForceValidation, EstimatesLieOnTheInputTimeBase) {
 // (preprocessor.h, wheel_forces.h): a_z up to 30 Hz, the pitch inertia ±(J_s/p + m_un l) θ̈
 // from ω_y, the wheel travel band-passed 1–35 Hz, 5-point differences, and the IMU's half
 // sample of frame-mean lag lined up with the sampled signals (the largest single step).
-// F_X is still the more damaging one on both wheels: the damage of β = 5 is set by the
-// ride's three or four extreme values (the peaks of traction and braking), and there the
-// estimate differs from the truth by short spikes at the steps of the simulated rider's
-// commands: the brake pressure or the engine torque jumps within one 10 ms frame and the
-// tyre's slip relaxes in 2–15 ms, so the truth, sampled at the frame's end, is still on its
-// way while the rigid-wheel balance of eq. 2.54–2.55 is not; ω̇ of the ABS speeds (0.01 rad/s
-// quanta) adds ±30 N on the rear through the rotational mass of eq. 2.14 (5–10 kg m² in the
-// low gears). Near standstill the simulator widens the brake's ω_s with the brake moment
-// (SimExtras::kMaxSpinStiffness), which the estimate's fixed ω_s does not follow (−925 N
-// against −827 N at 0.6 rad/s).
+// F_X: the damage of β = 5 is set by the ride's three or four extreme values (the peaks of
+// traction and braking, 2 % too high are 10 % of damage). On the rear wheel these were
+// raised by the CAN signals' quantisation: ω̇ of the ABS speeds (0.01 rad/s in 10 ms) is
+// ±30 N through the rotational mass of eq. 2.14 in first gear, T_e's 0.5 N m another ±18 N.
+// Averaging ω̇, T_e and p over ±2 samples within the segments of the commands
+// (segment_mean.h, PreprocessorSettings::wheel_accel_half_width) took FX_rr from RMS 33.5 N
+// and d_truth/d_est 0.63 (0.62) to the figures above. What is left:
+//   * short spikes at the steps of the simulated rider's commands: the brake pressure or
+//     the engine torque jumps within one 10 ms frame and the tyre's slip relaxes in 2–15 ms,
+//     so the truth, sampled at the frame's end, is still on its way while the rigid-wheel
+//     balance of eq. 2.54–2.55 is not;
+//   * near standstill the simulator widens the brake's ω_s with the brake moment
+//     (SimExtras::kMaxSpinStiffness), which the estimate's fixed ω_s does not follow
+//     (−968 N against −825 N at 0.67 rad/s on the front wheel); with the estimate taken as
+//     the truth below 0.3 m/s, FX_ft's ratio is 1.00. Sub-stepping the simulator instead of
+//     widening ω_s was tried: FX_ft stayed at 0.88 and FX_rr fell to 0.86, so the gap near
+//     standstill is not the widening alone;
+//   * the simulated ride starts in the launch (the first sample's tyre force is still
+//     building up: 839 N against 896 N estimated from T_e).
 
 struct Row {
   std::string name;

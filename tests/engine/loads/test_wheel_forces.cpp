@@ -5,6 +5,7 @@
 #include "ridescope/engine/loads/fir_filter.h"
 
 #include "ridescope/engine/loads/preprocessor.h"
+#include "ridescope/engine/loads/segment_mean.h"
 #include "ridescope/engine/loads/signal_buffer.h"
 #include "ridescope/engine/loads/wheel_forces.h"
 #include "../model/test_vehicle.h"
@@ -514,6 +515,7 @@ TEST(Preprocessor, LowPassedWheelSpeedsGiveTheDecelerationWithoutTheQuantisation
   for (const double cutoff : {0.0, 10.0}) {
     PreprocessorSettings settings;
     settings.wheel_speed_cutoff_hz = cutoff;
+    settings.wheel_accel_half_width = 0;  // the difference quotient alone
     Preprocessor pre(v, kRate, settings);
     double worst = 0.0;
     for (int k = 0; k < 800; ++k) {
@@ -529,6 +531,80 @@ TEST(Preprocessor, LowPassedWheelSpeedsGiveTheDecelerationWithoutTheQuantisation
       EXPECT_LT(worst, 0.1);
     }
   }
+}
+
+// ---- Means within the segments of the commands (segment_mean.h) ------------------------
+
+TEST(SegmentMean, AveragesTheCentredWindowWithoutCrossingAStep) {
+  // 1 2 3 4 5 | 10 10 13 ...: a step before the sixth value.
+  const std::vector<double> x{1, 2, 3, 4, 5, 10, 10, 13, 13, 10, 10};
+  std::vector<bool> step(x.size(), false);
+  step[5] = true;
+  SegmentMean mean(2);
+  EXPECT_EQ(mean.delay_samples(), 2);
+  std::vector<double> out;
+  for (std::size_t k = 0; k < x.size(); ++k) out.push_back(mean.push(x[k], true, step[k]));
+  // out[k] belongs to sample k − 2.
+  EXPECT_DOUBLE_EQ(out[2], (1 + 2 + 3) / 3.0);       // sample 0: the ride has no earlier one
+  EXPECT_DOUBLE_EQ(out[4], (1 + 2 + 3 + 4 + 5) / 5.0);  // sample 2
+  EXPECT_DOUBLE_EQ(out[5], (2 + 3 + 4 + 5) / 4.0);   // sample 3: sample 5 lies behind the step
+  EXPECT_DOUBLE_EQ(out[6], (3 + 4 + 5) / 3.0);       // sample 4
+  EXPECT_DOUBLE_EQ(out[7], (10 + 10 + 13) / 3.0);    // sample 5: the step's own sample starts its segment
+  EXPECT_DOUBLE_EQ(out[10], (10 + 13 + 13 + 10 + 10) / 5.0);  // sample 8
+}
+
+TEST(SegmentMean, LeavesUnknownValuesOutAndPassesThroughWithoutAWindow) {
+  SegmentMean mean(1);
+  EXPECT_EQ(mean.push(99.0, false, false), 0.0);  // before the ride
+  EXPECT_DOUBLE_EQ(mean.push(4.0, true, false), 4.0);  // sample 0 (unknown) takes its neighbour's
+  EXPECT_DOUBLE_EQ(mean.push(6.0, true, false), 5.0);  // sample 1: 4 and 6
+  SegmentMean none(0);
+  EXPECT_EQ(none.push(3.5, true, true), 3.5);
+  EXPECT_EQ(none.push(-2.0, true, false), -2.0);
+  EXPECT_EQ(none.push(7.0, false, false), 0.0);
+  EXPECT_THROW(SegmentMean(-1), std::invalid_argument);
+}
+
+TEST(Preprocessor, WheelAccelerationIsAveragedWithinTheCommandsButKeepsTheirStep) {
+  // The engine torque steps from 20 to 60 N m at sample 300 and the rear wheel's
+  // acceleration with it, from 2.37 to 6.37 rad/s²; ω is quantised to 0.01 rad/s as the ABS
+  // sends it, so the plain difference quotient reads 2 or 3 (6 or 7) rad/s², 0.63 off. The
+  // mean of n difference quotients is off by at most a quantum over n samples: 0.2 rad/s²
+  // for the five of a full window, 0.33 for the three next to the step, where each sample
+  // keeps its own segment's acceleration (a mean across the step would be 2 rad/s² off).
+  const VehicleParameters v = referenceLike();
+  auto run = [&](int half_width) {
+    PreprocessorSettings settings;
+    settings.wheel_accel_half_width = half_width;
+    Preprocessor pre(v, kRate, settings);
+    std::vector<double> omega_dot(600, 0.0);
+    std::vector<double> torque(600, 0.0);
+    double omega = 30.0;
+    for (int k = 0; k < 600 + pre.total_delay_samples(); ++k) {
+      const int j = std::min(k, 599);
+      const double a = j < 300 ? 2.37 : 6.37;
+      if (k > 0 && k < 600) omega += a / kRate;  // the frame ending at sample k
+      OnboardSample s;
+      s.mass_kg = 330;
+      s.gear = 2;
+      s.Te_Nm = j < 300 ? 20.0 : 60.0;
+      s.omega_rr_radps = 0.01 * std::round(omega / 0.01);
+      const PreprocessedSample p = pre.push(s);
+      if (p.index >= 0 && p.index < 600) {
+        omega_dot[static_cast<std::size_t>(p.index)] = p.omega_dot_rr_radps2;
+        torque[static_cast<std::size_t>(p.index)] = p.Te_Nm;
+      }
+    }
+    double worst = 0.0;
+    for (int k = 50; k < 550; ++k) {
+      const double truth = k < 300 ? 2.37 : 6.37;
+      worst = std::max(worst, std::abs(omega_dot[static_cast<std::size_t>(k)] - truth));
+      EXPECT_EQ(torque[static_cast<std::size_t>(k)], k < 300 ? 20.0 : 60.0) << k;
+    }
+    return worst;
+  };
+  EXPECT_GT(run(0), 0.6);
+  EXPECT_LT(run(2), 0.34);
 }
 
 TEST(Preprocessor, VerticalAccelerationKeepsTheWheelHopBandAboveTheCrossover) {
@@ -585,8 +661,11 @@ TEST(Differentiator, TheBackwardDifferenceIsTheMeanOverTheLastInterval) {
   EXPECT_NEAR(d.push(3.5), 0.0, 1e-12);
   EXPECT_THROW(Differentiator(kRate, 2, 2), std::invalid_argument);
   // Through the preprocessor the wheel speed's step shows at the sample of the step, not
-  // half on the one before (a central difference).
-  Preprocessor pre(referenceLike(), kRate);
+  // half on the one before (a central difference). No mean within the commands' segments:
+  // a step of ω without a step of its commands would be spread over the window.
+  PreprocessorSettings plain;
+  plain.wheel_accel_half_width = 0;
+  Preprocessor pre(referenceLike(), kRate, plain);
   for (int k = 0; k < 300; ++k) {
     OnboardSample s;
     s.mass_kg = 330;
