@@ -117,7 +117,11 @@ TEST(MassValidation, Figure2_11ConvergesSoloAndAgainWithAPassenger) {
 // this 5-minute ride), the fixed bins of the tuning (F_X over ±12 kN, F_YZ over 0–24 kN),
 // the truth counted the same way. Measured with the IMU's pitch rate in the wheel loads:
 // FYZ_ft 1.052, FYZ_rr 0.896, FX_ft 1.077, FX_rr 1.000 (0.828 before ω̇, T_e and p were
-// averaged within the segments of the commands, segment_mean.h).
+// averaged within the segments of the commands, segment_mean.h). The F_X figures are not
+// yet telling: 100 bins over ±12 kN are 240 N wide, so this ride's F_X ranges of about
+// 1.2 kN fall into five bins and a ratio moves with the bin edges (at 400 bins: FYZ_ft
+// 1.046, FYZ_rr 0.943, FX_ft 0.884, FX_rr 0.784); test_wheel_forces_validation counts on
+// 100 bins over the ride's own range.
 TEST(LoadsValidation, DISABLED_Table2_2PseudoDamageRatiosOfTheProductWithinTenPercent) {
   const ShippedRide ride = rideOf("table_2_2_mixed_ride.json");
   const std::vector<validation::DamageRow> rows =
