@@ -19,6 +19,7 @@
 #include "importers/resources.h"
 #include "importers/ride_loader.h"
 #include "importers/scenario_file.h"
+#include "importers/scenario_writer.h"
 #include "importers/tuning_file.h"
 #include "importers/vehicle_file.h"
 #include "widgets/bode_view.h"
@@ -438,7 +439,24 @@ void MainWindow::newVirtualRide() {
   } catch (const ImportError&) {
   }
   if (editor.exec() != QDialog::Accepted) return;
-  controller_->simulate(editor.scenario(), Settings::last_folder.value());
+  const sim::Scenario scenario = editor.scenario();
+  // The scenario file the ride is simulated from, so that a workspace can simulate it again:
+  // the file last loaded or saved in the editor (or the sample), when the editor holds what
+  // it holds but for the vehicle and the seed, which the workspace keeps of its own.
+  for (const QString& file : {editor.fileName(), QString::fromStdString(sampleScenarioPath())}) {
+    if (file.isEmpty()) continue;
+    try {
+      sim::Scenario from_file = loadScenario(QFile::encodeName(file).toStdString());
+      from_file.vehicle = scenario.vehicle;
+      from_file.seed = scenario.seed;
+      if (scenarioToJson(from_file) != scenarioToJson(scenario)) continue;
+    } catch (const ImportError&) {
+      continue;
+    }
+    controller_->simulate(scenario, QFileInfo(file).absolutePath(), QFileInfo(file).absoluteFilePath());
+    return;
+  }
+  controller_->simulate(scenario, Settings::last_folder.value());
 }
 
 void MainWindow::openDialog() {

@@ -1,9 +1,11 @@
 #include "app/simulate_task.h"
 
 #include "importers/import_error.h"
+#include "importers/scenario_writer.h"
 #include "importers/simulation_files.h"
 #include "importers/vehicle_file.h"
 
+#include <QCryptographicHash>
 #include <QDir>
 
 namespace ridescope {
@@ -24,6 +26,8 @@ bool SimulateTask::run(QString& error) {
         sim::simulate(scenario_, vehicle, [this](double fraction) { return setProgress(fraction); });
     addGpsChannels(result, scenario_);
     result.ride.metadata.source_path = scenario_.name;
+    result.ride.metadata.source_sha256 =
+        QCryptographicHash::hash(scenarioToJson(scenario_), QCryptographicHash::Sha256).toHex().toStdString();
     events_ = std::move(result.events);
     ride_ = std::make_shared<const Ride>(std::move(result.ride));
     return true;

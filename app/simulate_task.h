@@ -1,6 +1,10 @@
 #pragma once
 // A virtual test ride simulated in a worker thread, handed over as an immutable ride with
-// its GPS channels and ground truth.
+// its GPS channels and ground truth. The ride's source is the scenario: its metadata name
+// the scenario (source_path) and the sha256 of the scenario as simulated, the scenario file's
+// JSON with its vehicle and seed (scenarioToJson; source_sha256). The simulator being
+// deterministic, the same scenario gives the same ride and the same sha256, by which labels
+// and workspaces recognise it.
 
 #include "app/task.h"
 #include "ridescope/engine/sim/simulation.h"

@@ -15,6 +15,7 @@
 #include <QActionGroup>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLockFile>
@@ -31,6 +32,12 @@ const SettingEntry<QStringList> kRecentWorkspaces{"files/recent_workspaces", {}}
 
 QString cleanPath(const QString& path) { return QDir::cleanPath(QFileInfo(path).absoluteFilePath()); }
 QString nameOf(const QString& path) { return QFileInfo(path).fileName(); }
+
+// A vehicle as the analysis and the simulation name it: a preset name or a file's path.
+WorkspaceVehicle vehicleOf(const QString& name) {
+  if (isVehicleFilePath(QFile::encodeName(name).toStdString())) return {WorkspaceVehicle::Kind::File, cleanPath(name)};
+  return {WorkspaceVehicle::Kind::Preset, name};
+}
 
 void addRecentWorkspace(const QString& path) {
   QStringList files = kRecentWorkspaces.value();
@@ -64,6 +71,10 @@ void WorkspaceController::follow() {
   RideController* rc = parts_.ride_controller;
   connect(rc, &RideController::openRequested, this,
           [this](const QString& path, const QString& dbc) { dbc_for_.insert(cleanPath(path), dbc); });
+  connect(rc, &RideController::rideSimulated, this, &WorkspaceController::onRideSimulated);
+  connect(rc, &RideController::simulationFailed, this, &WorkspaceController::onSimulationFailed);
+  connect(rc, &RideController::rideEstimated, this, &WorkspaceController::onRideEstimated);
+  connect(rc, &RideController::estimationFailed, this, &WorkspaceController::onEstimationFailed);
   connect(rc, &RideController::rideOpened, this, &WorkspaceController::onRideOpened);
   connect(rc, &RideController::openedWithChannelMap, this, &WorkspaceController::onOpenedWithMap);
   connect(rc, &RideController::openFailed, this,
@@ -83,6 +94,7 @@ void WorkspaceController::follow() {
           [this](const QString& path, const QString& error) { onFailed(Pending::Stage::Attaching, path, error); });
   connect(parts_.rides, &RideCollection::rideRemoved, this, [this](int id) {
     records_.remove(id);
+    estimated_from_.remove(id);
     order_.removeAll(id);
     scheduleSave();
   });
@@ -99,7 +111,8 @@ void WorkspaceController::follow() {
 
 void WorkspaceController::onRideOpened(int id, const QString& path) {
   const OpenRide* open = parts_.rides->find(id);
-  if (!open || !QFileInfo(path).isFile()) return;  // a simulated or estimated ride has no file of its own
+  // A simulated ride is recorded by onRideSimulated; an estimated one has no file of its own.
+  if (!open || records_.contains(id) || !QFileInfo(path).isFile()) return;
   const QString clean = cleanPath(path);
   WorkspaceRide record;
   record.path = clean;
@@ -115,6 +128,114 @@ void WorkspaceController::onRideOpened(int id, const QString& path) {
   QTimer::singleShot(0, this, [this, index] { advance(static_cast<std::size_t>(index)); });
 }
 
+void WorkspaceController::onRideSimulated(int id, const QString& scenario_file, const QString& vehicle, quint64 seed) {
+  if (scenario_file.isEmpty() || !parts_.rides->find(id)) return;  // in no file: listed in not_saved
+  const QString clean = cleanPath(scenario_file);
+  WorkspaceRide record;
+  record.path = clean;
+  record.sha256 = fileSha256(clean);
+  record.simulation = WorkspaceSimulation{vehicleOf(vehicle), seed};
+  const int index = pendingSimulation(clean, record.simulation->vehicle.name, seed);
+  records_.insert(id, record);
+  order_.append(id);
+  if (index < 0) return;
+  pending_[static_cast<std::size_t>(index)].ride_id = id;
+  QTimer::singleShot(0, this, [this, index] { advance(static_cast<std::size_t>(index)); });
+}
+
+void WorkspaceController::onSimulationFailed(const QString& scenario_file, const QString& vehicle, quint64 seed,
+                                             const QString& error) {
+  if (scenario_file.isEmpty()) return;
+  const int index = pendingSimulation(cleanPath(scenario_file), vehicleOf(vehicle).name, seed);
+  if (index < 0) return;
+  Pending& p = pending_[static_cast<std::size_t>(index)];
+  problem(error.isEmpty() ? tr("%1: the simulation was canceled; the simulated ride was not opened").arg(nameOf(p.entry.path))
+                          : tr("%1: %2").arg(nameOf(p.entry.path), error));
+  unresolved_.push_back(p.entry);
+  p.stage = Pending::Stage::Done;
+  failEstimatesOf(p.index);
+  finishRestore();
+}
+
+void WorkspaceController::onRideEstimated(int id, int source, const QString& vehicle) {
+  if (!parts_.rides->find(id)) return;
+  WorkspaceRide record;
+  record.estimate = WorkspaceEstimate{0, vehicleOf(vehicle)};  // `from` is found when saving
+  const int index = pendingEstimate(source, record.estimate->vehicle.name);
+  records_.insert(id, record);
+  estimated_from_.insert(id, source);
+  order_.append(id);
+  if (index < 0) return;
+  pending_[static_cast<std::size_t>(index)].ride_id = id;
+  QTimer::singleShot(0, this, [this, index] { advance(static_cast<std::size_t>(index)); });
+}
+
+void WorkspaceController::onEstimationFailed(int source, const QString& vehicle, const QString& error) {
+  const int index = pendingEstimate(source, vehicleOf(vehicle).name);
+  if (index < 0) return;
+  Pending& p = pending_[static_cast<std::size_t>(index)];
+  problem(error.isEmpty() ? tr("%1: the estimate was canceled; it was not made again").arg(entryName(p.entry))
+                          : tr("%1: the estimate could not be made again: %2").arg(entryName(p.entry), error));
+  p.stage = Pending::Stage::Done;
+  failEstimatesOf(p.index);
+  finishRestore();
+}
+
+int WorkspaceController::pendingEstimate(int source, const QString& vehicle) const {
+  if (!restoring_) return -1;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    const Pending& p = pending_[i];
+    if (p.stage != Pending::Stage::Opening || !p.started || p.ride_id != 0 || !p.entry.estimate ||
+        p.entry.estimate->vehicle.name != vehicle)
+      continue;
+    for (const Pending& from : pending_) {
+      if (from.index == static_cast<std::size_t>(p.entry.estimate->from) && from.ride_id == source) return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void WorkspaceController::startEstimatesOf(std::size_t index) {
+  int source = 0;
+  for (const Pending& p : pending_)
+    if (p.index == index) source = p.ride_id;
+  for (Pending& p : pending_) {
+    if (!p.entry.estimate || p.started || p.stage != Pending::Stage::Opening ||
+        static_cast<std::size_t>(p.entry.estimate->from) != index)
+      continue;
+    p.started = true;
+    parts_.ride_controller->analyze(source, p.entry.estimate->vehicle.name);  // as Ride → Estimate customer loads
+  }
+}
+
+void WorkspaceController::failEstimatesOf(std::size_t index) {
+  for (Pending& p : pending_) {
+    if (!p.entry.estimate || p.stage != Pending::Stage::Opening || static_cast<std::size_t>(p.entry.estimate->from) != index)
+      continue;
+    problem(tr("%1: not estimated again, as its ride was not restored").arg(entryName(p.entry)));
+    p.stage = Pending::Stage::Done;
+    failEstimatesOf(p.index);
+  }
+}
+
+QString WorkspaceController::entryName(const WorkspaceRide& entry) const {
+  if (!entry.estimate) return nameOf(entry.path);
+  const std::size_t from = static_cast<std::size_t>(entry.estimate->from);
+  return tr("%1 (estimated)").arg(from < opening_.rides.size() ? entryName(opening_.rides[from]) : QString());
+}
+
+int WorkspaceController::pendingSimulation(const QString& scenario_file, const QString& vehicle, quint64 seed) const {
+  if (!restoring_) return -1;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    const Pending& p = pending_[i];
+    if (p.stage == Pending::Stage::Opening && p.ride_id == 0 && p.entry.simulation && p.entry.path == scenario_file &&
+        p.entry.simulation->vehicle.name == vehicle && p.entry.simulation->seed == seed) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
 void WorkspaceController::onOpenedWithMap(int id, const SavedChannelMap& saved) {
   if (saved.applied() && records_.contains(id)) records_[id].channel_map = QString::fromStdString(saved.map->logger);
 }
@@ -126,6 +247,9 @@ void WorkspaceController::onReplaced(int old_id, int new_id, Pending::Stage stag
     records_.insert(new_id, record);
     order_.replace(order_.indexOf(old_id), new_id);  // in the place of the ride it replaces
   }
+  if (estimated_from_.contains(old_id)) estimated_from_.insert(new_id, estimated_from_.value(old_id));
+  for (auto it = estimated_from_.begin(); it != estimated_from_.end(); ++it)
+    if (it.value() == old_id) it.value() = new_id;  // an estimate of the ride replaced is one of the new ride
   parts_.plots->setRideOffset(new_id, parts_.plots->rideOffset(old_id));
   const int index = pendingOf(stage, old_id, {});
   if (index < 0) return;
@@ -141,6 +265,7 @@ void WorkspaceController::onFailed(Pending::Stage stage, const QString& path, co
   if (stage == Pending::Stage::Opening) {
     unresolved_.push_back(p.entry);
     p.stage = Pending::Stage::Done;
+    failEstimatesOf(p.index);
     finishRestore();
     return;
   }
@@ -157,6 +282,7 @@ int WorkspaceController::pendingOf(Pending::Stage stage, int ride_id, const QStr
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     const Pending& p = pending_[i];
     if (p.stage != stage || (ride_id >= 0 && p.ride_id != ride_id)) continue;
+    if (stage == Pending::Stage::Opening && (p.entry.simulation || p.entry.estimate)) continue;  // matched elsewhere
     const QString own = stage == Pending::Stage::Attaching && p.entry.gps ? p.entry.gps->path : p.entry.path;
     if (path.isEmpty() || own == path) return static_cast<int>(i);
   }
@@ -190,23 +316,47 @@ bool WorkspaceController::open(const QString& path, QString* error) {
   if (!w.labels.isEmpty() && !parts_.labelling->openLabels(w.labels, &step_error)) problem(step_error);
   if (!w.impact_model.isEmpty() && !parts_.labelling->useModelFile(w.impact_model, &step_error)) problem(step_error);
   vehicle_ = w.vehicle;
+  std::vector<bool> restoring(w.rides.size(), false);
   for (std::size_t i = 0; i < w.rides.size(); ++i) {
     const WorkspaceRide& entry = w.rides[i];
+    if (entry.estimate) {  // estimated again once its ride is restored (startEstimatesOf)
+      if (restoring[static_cast<std::size_t>(entry.estimate->from)]) {
+        pending_.push_back(Pending{entry, 0, Pending::Stage::Opening, i});
+        restoring[i] = true;
+      } else {
+        problem(tr("%1: not estimated again, as its ride was not restored").arg(entryName(entry)));
+      }
+      continue;
+    }
     if (!QFileInfo(entry.path).isFile()) {
-      problem(tr("%1: the ride's file is missing; it was not opened").arg(entry.path));
+      problem(entry.simulation ? tr("%1: the scenario file is missing; the simulated ride was not opened").arg(entry.path)
+                               : tr("%1: the ride's file is missing; it was not opened").arg(entry.path));
     } else if (fileSha256(entry.path) != entry.sha256) {
-      problem(tr("%1: the file changed since the workspace was saved (sha256 %2 then); it was not opened")
-                  .arg(entry.path, entry.sha256.left(12)));
+      problem(entry.simulation
+                  ? tr("%1: the scenario file changed since the workspace was saved (sha256 %2 then); the simulated "
+                       "ride was not opened")
+                        .arg(entry.path, entry.sha256.left(12))
+                  : tr("%1: the file changed since the workspace was saved (sha256 %2 then); it was not opened")
+                        .arg(entry.path, entry.sha256.left(12)));
     } else {
       pending_.push_back(Pending{entry, 0, Pending::Stage::Opening, i});
+      restoring[i] = true;
       continue;
     }
     unresolved_.push_back(entry);
   }
-  // Opened one after another, so that each ride's file is told apart by its path.
-  std::vector<std::pair<QString, QString>> opens;
-  for (const Pending& p : pending_) opens.emplace_back(p.entry.path, p.entry.dbc);
-  for (const auto& [ride, dbc] : opens) parts_.open_ride(ride, dbc);
+  // Opened one after another, so that each ride's file is told apart by its path; a simulated
+  // ride is simulated again from its scenario file, vehicle and seed, in the worker thread.
+  std::vector<WorkspaceRide> opens;
+  for (const Pending& p : pending_) opens.push_back(p.entry);
+  for (const WorkspaceRide& ride : opens) {
+    if (ride.estimate) continue;
+    if (ride.simulation) {
+      parts_.ride_controller->simulateFile(ride.path, ride.simulation->vehicle.name, ride.simulation->seed);
+    } else {
+      parts_.open_ride(ride.path, ride.dbc);
+    }
+  }
   if (pending_.empty()) QTimer::singleShot(0, this, &WorkspaceController::finishRestore);
   return true;
 }
@@ -242,6 +392,7 @@ void WorkspaceController::advance(std::size_t index) {
   if (p.stage == Pending::Stage::Attaching) {
     p.stage = Pending::Stage::Done;
     parts_.plots->setRideOffset(p.ride_id, {p.entry.time_offset_s, p.entry.distance_offset_m});
+    startEstimatesOf(p.index);
   }
   finishRestore();
 }
@@ -303,6 +454,11 @@ Workspace WorkspaceController::current() const {
   for (int id : order_) {
     if (!parts_.rides->find(id)) continue;
     WorkspaceRide ride = records_.value(id);
+    if (ride.estimate) {
+      const int source = estimated_from_.value(id);
+      if (!index_of.contains(source)) continue;  // its ride is not saved: in not_saved
+      ride.estimate->from = index_of.value(source);
+    }
     const PlotArea::RideOffset offset = parts_.plots->rideOffset(id);
     ride.time_offset_s = offset.time_s;
     ride.distance_offset_m = offset.distance_m;
@@ -329,12 +485,28 @@ Workspace WorkspaceController::current() const {
   w.labels = parts_.labelling->labelsPath();
   w.vehicle = vehicle_;
   w.impact_model = parts_.labelling->modelPath();
+  w.not_saved = notSaved(index_of);
   return w;
+}
+
+QStringList WorkspaceController::notSaved(const QHash<int, int>& saved) const {
+  QStringList out;
+  for (int id : parts_.rides->ids()) {
+    const OpenRide* open = parts_.rides->find(id);
+    if (!open || saved.contains(id)) continue;
+    out.append(open->analysis
+                   ? tr("%1: estimated from a ride the workspace does not hold; it is not saved").arg(open->name)
+                   : tr("%1: simulated from a scenario that is in no file; save the scenario and simulate it from "
+                        "its file to keep the ride")
+                         .arg(open->name));
+  }
+  return out;
 }
 
 bool WorkspaceController::saveAs(const QString& path, QString* error) {
   const QString previous = path_;
   path_ = cleanPath(path);
+  warned_not_saved_.clear();  // saved by hand: told again what is left out
   if (!saveNow(error)) {
     path_ = previous;
     return false;
@@ -349,8 +521,9 @@ bool WorkspaceController::saveNow(QString* error) {
   const QString target = path_.isEmpty() ? autosavePath() : path_;
   // Without a file: not over a crash's autosave before it is restored, not over another window's.
   if (path_.isEmpty() && (hold_autosave_ || !lock_->isLocked())) return true;
+  const Workspace w = current();
   try {
-    saveWorkspaceFile(target, current());
+    saveWorkspaceFile(target, w);
   } catch (const WriteError& e) {
     const QString text = tr("The workspace could not be saved: %1").arg(QString::fromStdString(e.what()));
     if (error) *error = text;
@@ -358,6 +531,12 @@ bool WorkspaceController::saveNow(QString* error) {
     return false;
   }
   dirty_ = false;
+  if (w.not_saved != warned_not_saved_) {  // told once, not at every autosave
+    warned_not_saved_ = w.not_saved;
+    if (!w.not_saved.isEmpty()) {
+      Q_EMIT message(tr("Not saved in the workspace: %1").arg(w.not_saved.join(QStringLiteral("; "))));
+    }
+  }
   Q_EMIT saved(target);
   return true;
 }

@@ -10,6 +10,13 @@
 //   saved offset without a dialog, sets its comparison offsets and finally the plots. A ride
 //   whose file is missing or changed (another sha256) is reported and not opened; its entry
 //   stays in the workspace, so the next save keeps it.
+// - A simulated ride is saved as its scenario file (with its sha256), vehicle and seed, and
+//   simulated again in the worker thread on opening (RideController::simulateFile): the
+//   simulator is deterministic, so the same ride comes back. A scenario file missing or
+//   changed is reported as a ride file is. An estimated ride is saved as the ride it was
+//   estimated from and the vehicle, and estimated again once that ride is restored. Rides
+//   the workspace cannot rebuild (a ride simulated from a scenario in no file, the estimate
+//   of such a ride) are listed in the file's not_saved and a message tells it.
 // - Every change is autosaved about two seconds after the last one and on close: to the
 //   workspace's file when it has one, else to autosavePath(). The autosave file is guarded by
 //   a lock file; one left by a process that died means a crash, and the next start offers
@@ -106,9 +113,24 @@ class WorkspaceController : public QObject {
     int ride_id = 0;
     enum class Stage { Opening, Mapping, Attaching, Done } stage = Stage::Opening;
     std::size_t index = 0;  // in the workspace's rides
+    bool started = false;   // an estimated ride: its analysis has been started
   };
   void follow();
   void onRideOpened(int id, const QString& path);
+  void onRideSimulated(int id, const QString& scenario_file, const QString& vehicle, quint64 seed);
+  void onSimulationFailed(const QString& scenario_file, const QString& vehicle, quint64 seed, const QString& error);
+  // The pending simulated ride of that scenario file, vehicle and seed not yet simulated; -1: none.
+  int pendingSimulation(const QString& scenario_file, const QString& vehicle, quint64 seed) const;
+  void onRideEstimated(int id, int source, const QString& vehicle);
+  void onEstimationFailed(int source, const QString& vehicle, const QString& error);
+  // The pending estimated ride of ride `source` with `vehicle` whose analysis runs; -1: none.
+  int pendingEstimate(int source, const QString& vehicle) const;
+  // The estimated rides waiting for the workspace's ride `index`: started once it is
+  // restored (startEstimatesOf), given up when it is not (failEstimatesOf).
+  void startEstimatesOf(std::size_t index);
+  void failEstimatesOf(std::size_t index);
+  QString entryName(const WorkspaceRide& entry) const;
+  QStringList notSaved(const QHash<int, int>& saved) const;
   void onOpenedWithMap(int id, const SavedChannelMap& saved);
   void onReplaced(int old_id, int new_id, Pending::Stage stage);
   void onFailed(Pending::Stage stage, const QString& path, const QString& error);
@@ -125,6 +147,7 @@ class WorkspaceController : public QObject {
   QString path_;
   QHash<int, WorkspaceRide> records_;  // by ride id: how each open ride came about
   QList<int> order_;                   // their ids in the order the files were opened
+  QHash<int, int> estimated_from_;     // an estimated ride's id: the id of the ride estimated
   QHash<QString, QString> dbc_for_;    // requested opens: the DBC of each path
   std::vector<WorkspaceRide> unresolved_;  // entries of rides that did not open, kept
   std::optional<WorkspaceVehicle> vehicle_;
@@ -132,6 +155,7 @@ class WorkspaceController : public QObject {
   Workspace opening_;
   std::vector<Pending> pending_;
   QStringList problems_;
+  QStringList warned_not_saved_;  // what the last message about rides left out named
   QTimer* autosave_;
   bool dirty_ = false;
   bool hold_autosave_ = false;

@@ -40,6 +40,13 @@ const QString kVehicle = QStringLiteral("vehicle");
 const QString kPreset = QStringLiteral("preset");
 const QString kFile = QStringLiteral("file");
 const QString kImpactModel = QStringLiteral("impact_model");
+const QString kSimulation = QStringLiteral("simulation");
+const QString kSeed = QStringLiteral("seed");
+const QString kNotSaved = QStringLiteral("not_saved");
+const QString kEstimated = QStringLiteral("estimated");
+const QString kFrom = QStringLiteral("from");
+// The largest whole number a JSON number holds exactly: the bound of a scenario's seed.
+constexpr double kMaxSeed = 9007199254740992.0;  // 2^53
 
 // What a reader carries: the file's name for the errors and its folder for the paths.
 struct Reader {
@@ -97,12 +104,69 @@ bool isSha256(const QString& s) {
          std::all_of(s.begin(), s.end(), [](QChar c) { return (c >= u'0' && c <= u'9') || (c >= u'a' && c <= u'f'); });
 }
 
-WorkspaceRide readRide(const Reader& r, const QJsonValue& value, const std::string& where) {
+// {"preset": NAME} or {"file": PATH}.
+WorkspaceVehicle readVehicle(const Reader& r, const QJsonValue& value, const std::string& where) {
+  const QJsonObject v = r.object(value, where);
+  if (v.contains(kPreset) == v.contains(kFile)) r.refuse(where, "expected either \"preset\" or \"file\"");
+  if (v.contains(kPreset)) {
+    const QString name = r.string(v, kPreset, where, true);
+    if (name.isEmpty()) r.refuse(where + ".preset", "expected a preset name, not an empty string");
+    return WorkspaceVehicle{WorkspaceVehicle::Kind::Preset, name};
+  }
+  return WorkspaceVehicle{WorkspaceVehicle::Kind::File, r.path(v, kFile, where, true)};
+}
+
+WorkspaceSimulation readSimulation(const Reader& r, const QJsonValue& value, const std::string& where) {
+  const QJsonObject o = r.object(value, where);
+  WorkspaceSimulation sim;
+  if (!o.contains(kVehicle)) r.refuse(where + ".vehicle", "missing");
+  sim.vehicle = readVehicle(r, o.value(kVehicle), where + ".vehicle");
+  const QJsonValue seed = o.value(kSeed);
+  if (seed.isUndefined()) r.refuse(where + ".seed", "missing");
+  const double s = seed.toDouble(-1.0);
+  if (!seed.isDouble() || !(s >= 0.0 && s <= kMaxSeed) || std::floor(s) != s) {
+    r.refuse(where + ".seed", "expected a whole number from 0 to 2^53");
+  }
+  sim.seed = static_cast<std::uint64_t>(s);
+  return sim;
+}
+
+WorkspaceEstimate readEstimate(const Reader& r, const QJsonValue& value, const std::string& where, int index) {
+  const QJsonObject o = r.object(value, where);
+  WorkspaceEstimate e;
+  const QJsonValue from = o.value(kFrom);
+  if (from.isUndefined()) r.refuse(where + ".from", "missing");
+  const double f = from.toDouble(-1.0);
+  if (!from.isDouble() || !(f >= 0.0 && f < index) || std::floor(f) != f) {
+    r.refuse(where + ".from", index == 0 ? std::string("expected the index of an earlier ride; this is the first")
+                                         : "expected the index of an earlier ride (0 to " + std::to_string(index - 1) + ")");
+  }
+  e.from = static_cast<int>(f);
+  if (!o.contains(kVehicle)) r.refuse(where + ".vehicle", "missing");
+  e.vehicle = readVehicle(r, o.value(kVehicle), where + ".vehicle");
+  return e;
+}
+
+WorkspaceRide readRide(const Reader& r, const QJsonValue& value, const std::string& where, int version, int index) {
   const QJsonObject o = r.object(value, where);
   WorkspaceRide ride;
+  if (o.contains(kEstimated)) {
+    if (version < 2) r.refuse(where + ".estimated", "an estimated ride needs version 2, not " + std::to_string(version));
+    for (const QString& key : {kPath, kSha, kDbc, kGps, kChannelMap, kSimulation}) {
+      if (o.contains(key)) r.refuse(Reader::at(where, key), "an estimated ride has none of its own");
+    }
+    ride.estimate = readEstimate(r, o.value(kEstimated), where + ".estimated", index);
+    ride.time_offset_s = r.number(o, kTimeOffset, where);
+    ride.distance_offset_m = r.number(o, kDistanceOffset, where);
+    return ride;
+  }
   ride.path = r.path(o, kPath, where, true);
   ride.sha256 = r.string(o, kSha, where, true);
   if (!isSha256(ride.sha256)) r.refuse(where + ".sha256", "expected 64 lower-case hex digits");
+  if (o.contains(kSimulation)) {
+    if (version < 2) r.refuse(where + ".simulation", "a simulated ride needs version 2, not " + std::to_string(version));
+    ride.simulation = readSimulation(r, o.value(kSimulation), where + ".simulation");
+  }
   ride.dbc = r.path(o, kDbc, where, false);
   if (o.contains(kGps)) {
     const std::string gps_where = where + ".gps";
@@ -170,13 +234,39 @@ QString relative(const QDir& dir, const QString& path) {
 }  // namespace
 
 QString workspaceFormat() { return QStringLiteral("ridescope-workspace"); }
-int workspaceVersion() { return 1; }
+int workspaceVersion() { return 2; }
+
+int workspaceVersionFor(const Workspace& w) {
+  return std::any_of(w.rides.begin(), w.rides.end(),
+                     [](const WorkspaceRide& r) { return r.simulation.has_value() || r.estimate.has_value(); })
+             ? 2
+             : 1;
+}
+
+namespace {
+QJsonObject vehicleJson(const QDir& dir, const WorkspaceVehicle& vehicle) {
+  QJsonObject v;
+  if (vehicle.kind == WorkspaceVehicle::Kind::Preset) {
+    v.insert(kPreset, vehicle.name);
+  } else {
+    v.insert(kFile, relative(dir, vehicle.name));
+  }
+  return v;
+}
+}  // namespace
 
 QByteArray workspaceJson(const Workspace& w, const QString& file_path) {
   const QDir dir = QFileInfo(file_path).absoluteDir();
   QJsonArray rides;
   for (const WorkspaceRide& ride : w.rides) {
     QJsonObject o;
+    if (ride.estimate) {
+      o.insert(kEstimated, QJsonObject{{kFrom, ride.estimate->from}, {kVehicle, vehicleJson(dir, ride.estimate->vehicle)}});
+      o.insert(kTimeOffset, ride.time_offset_s);
+      o.insert(kDistanceOffset, ride.distance_offset_m);
+      rides.append(o);
+      continue;
+    }
     o.insert(kPath, relative(dir, ride.path));
     o.insert(kSha, ride.sha256);
     if (!ride.dbc.isEmpty()) o.insert(kDbc, relative(dir, ride.dbc));
@@ -187,13 +277,19 @@ QByteArray workspaceJson(const Workspace& w, const QString& file_path) {
       o.insert(kGps, g);
     }
     if (!ride.channel_map.isEmpty()) o.insert(kChannelMap, ride.channel_map);
+    if (ride.simulation) {
+      QJsonObject sim;
+      sim.insert(kVehicle, vehicleJson(dir, ride.simulation->vehicle));
+      sim.insert(kSeed, static_cast<double>(ride.simulation->seed));
+      o.insert(kSimulation, sim);
+    }
     o.insert(kTimeOffset, ride.time_offset_s);
     o.insert(kDistanceOffset, ride.distance_offset_m);
     rides.append(o);
   }
   QJsonObject json;
   json.insert(kFormat, workspaceFormat());
-  json.insert(kVersion, workspaceVersion());
+  json.insert(kVersion, workspaceVersionFor(w));
   json.insert(kRides, rides);
   if (!w.layout.isEmpty()) {
     QJsonObject layout = w.layout;
@@ -215,16 +311,9 @@ QByteArray workspaceJson(const Workspace& w, const QString& file_path) {
     json.insert(kWindow, window);
   }
   if (!w.labels.isEmpty()) json.insert(kLabels, relative(dir, w.labels));
-  if (w.vehicle) {
-    QJsonObject v;
-    if (w.vehicle->kind == WorkspaceVehicle::Kind::Preset) {
-      v.insert(kPreset, w.vehicle->name);
-    } else {
-      v.insert(kFile, relative(dir, w.vehicle->name));
-    }
-    json.insert(kVehicle, v);
-  }
+  if (w.vehicle) json.insert(kVehicle, vehicleJson(dir, *w.vehicle));
   if (!w.impact_model.isEmpty()) json.insert(kImpactModel, relative(dir, w.impact_model));
+  if (!w.not_saved.isEmpty()) json.insert(kNotSaved, QJsonArray::fromStringList(w.not_saved));
   return QJsonDocument(json).toJson(QJsonDocument::Indented);
 }
 
@@ -251,7 +340,8 @@ Workspace parseWorkspace(std::string_view text, const QString& file_path) {
   if (!rides.isArray()) r.refuse("rides", "expected an array");
   const QJsonArray list = rides.toArray();
   for (qsizetype i = 0; i < list.size(); ++i) {
-    w.rides.push_back(readRide(r, list.at(i), "rides[" + std::to_string(i) + "]"));
+    w.rides.push_back(readRide(r, list.at(i), "rides[" + std::to_string(i) + "]", static_cast<int>(version.toDouble()),
+                               static_cast<int>(i)));
   }
   if (json.contains(kLayout)) {
     w.layout = r.object(json.value(kLayout), "layout");
@@ -270,18 +360,17 @@ Workspace parseWorkspace(std::string_view text, const QString& file_path) {
     w.window_geometry = r.base64(window, kGeometry, "window");
   }
   w.labels = r.path(json, kLabels, {}, false);
-  if (json.contains(kVehicle)) {
-    const QJsonObject v = r.object(json.value(kVehicle), "vehicle");
-    if (v.contains(kPreset) == v.contains(kFile)) r.refuse("vehicle", "expected either \"preset\" or \"file\"");
-    if (v.contains(kPreset)) {
-      const QString name = r.string(v, kPreset, "vehicle", true);
-      if (name.isEmpty()) r.refuse("vehicle.preset", "expected a preset name, not an empty string");
-      w.vehicle = WorkspaceVehicle{WorkspaceVehicle::Kind::Preset, name};
-    } else {
-      w.vehicle = WorkspaceVehicle{WorkspaceVehicle::Kind::File, r.path(v, kFile, "vehicle", true)};
+  if (json.contains(kVehicle)) w.vehicle = readVehicle(r, json.value(kVehicle), "vehicle");
+  w.impact_model = r.path(json, kImpactModel, {}, false);
+  if (json.contains(kNotSaved)) {
+    const QJsonValue list = json.value(kNotSaved);
+    if (!list.isArray()) r.refuse("not_saved", "expected an array of strings");
+    const QJsonArray items = list.toArray();
+    for (qsizetype i = 0; i < items.size(); ++i) {
+      if (!items.at(i).isString()) r.refuse("not_saved[" + std::to_string(i) + "]", "expected a string");
+      w.not_saved.append(items.at(i).toString());
     }
   }
-  w.impact_model = r.path(json, kImpactModel, {}, false);
   return w;
 }
 

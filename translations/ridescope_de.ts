@@ -2882,5 +2882,45 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
         <source>Vehicles (*.json);;All files (*)</source>
         <translation>Fahrzeuge (*.json);;Alle Dateien (*)</translation>
     </message>
+    <message>
+        <source>%1: the simulation was canceled; the simulated ride was not opened</source>
+        <translation>%1: die Simulation wurde abgebrochen; die simulierte Fahrt wurde nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: the scenario file is missing; the simulated ride was not opened</source>
+        <translation>%1: die Szenariodatei fehlt; die simulierte Fahrt wurde nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: the scenario file changed since the workspace was saved (sha256 %2 then); the simulated ride was not opened</source>
+        <translation>%1: die Szenariodatei hat sich geändert, seit der Arbeitsbereich gespeichert wurde (damals sha256 %2); die simulierte Fahrt wurde nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: simulated from a scenario that is in no file; save the scenario and simulate it from its file to keep the ride</source>
+        <translation>%1: aus einem Szenario simuliert, das in keiner Datei steht; speichern Sie das Szenario und simulieren Sie es aus seiner Datei, um die Fahrt zu behalten</translation>
+    </message>
+    <message>
+        <source>Not saved in the workspace: %1</source>
+        <translation>Nicht im Arbeitsbereich gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>%1: the estimate was canceled; it was not made again</source>
+        <translation>%1: die Schätzung wurde abgebrochen; sie wurde nicht erneut erstellt</translation>
+    </message>
+    <message>
+        <source>%1: the estimate could not be made again: %2</source>
+        <translation>%1: die Schätzung konnte nicht erneut erstellt werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: not estimated again, as its ride was not restored</source>
+        <translation>%1: nicht erneut geschätzt, da ihre Fahrt nicht wiederhergestellt wurde</translation>
+    </message>
+    <message>
+        <source>%1 (estimated)</source>
+        <translation>%1 (geschätzt)</translation>
+    </message>
+    <message>
+        <source>%1: estimated from a ride the workspace does not hold; it is not saved</source>
+        <translation>%1: aus einer Fahrt geschätzt, die der Arbeitsbereich nicht enthält; sie wird nicht gespeichert</translation>
+    </message>
 </context>
 </TS>

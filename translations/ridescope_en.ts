@@ -2877,5 +2877,45 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
         <source>Vehicles (*.json);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1: the simulation was canceled; the simulated ride was not opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the scenario file is missing; the simulated ride was not opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the scenario file changed since the workspace was saved (sha256 %2 then); the simulated ride was not opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: simulated from a scenario that is in no file; save the scenario and simulate it from its file to keep the ride</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not saved in the workspace: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the estimate was canceled; it was not made again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the estimate could not be made again: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not estimated again, as its ride was not restored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (estimated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: estimated from a ride the workspace does not hold; it is not saved</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

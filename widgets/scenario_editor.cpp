@@ -592,6 +592,7 @@ void ScenarioEditor::loadDialog() {
   if (path.isEmpty()) return;
   try {
     setScenario(loadScenario(QFile::encodeName(path).toStdString()));
+    file_ = path;
   } catch (const ImportError& e) {
     QMessageBox::warning(this, tr("Load scenario"),
                          tr("The scenario cannot be loaded:\n%1").arg(QString::fromStdString(e.what())));
@@ -605,6 +606,7 @@ void ScenarioEditor::saveDialog() {
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   try {
     saveScenario(path, scenario());
+    file_ = path;
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Save scenario"),
                          tr("The scenario cannot be saved:\n%1").arg(QString::fromStdString(e.what())));

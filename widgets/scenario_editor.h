@@ -74,6 +74,9 @@ class ScenarioEditor : public QDialog {
   sim::Scenario scenario() const;
   // Empty when the scenario is valid, else the refusal naming the key.
   QString validationError() const;
+  // The scenario file last loaded or saved here; empty before. What the fields hold now may
+  // differ from it.
+  QString fileName() const { return file_; }
 
   QTableWidget* segmentsTable() const { return segments_; }
   QTableWidget* obstaclesTable() const { return obstacles_; }
@@ -111,6 +114,7 @@ class ScenarioEditor : public QDialog {
   QPushButton* simulate_;
   QPushButton* save_;
 
+  QString file_;
   sim::Scenario held_;  // what the dialog does not edit (rates, start) comes from here
   mutable std::map<QString, sim::MeasuredProfile> profiles_;  // read road profiles, by name
   bool filling_ = false;  // setScenario is filling the fields: no validation yet

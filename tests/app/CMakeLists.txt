@@ -43,6 +43,8 @@ target_compile_definitions(test_cli_same_ride_formats PRIVATE RIDESCOPE_EXECUTAB
 ridescope_gtest(test_workspace_window GUI SOURCES test_workspace_window.cpp LIBS ridescope::app Qt6::Test)
 # Rides compared at offsets: the rainflow, curve map, road PSD and labels docks read each at its own time.
 ridescope_gtest(test_compare_docks_window GUI SOURCES test_compare_docks_window.cpp LIBS ridescope::app Qt6::Test)
+# Simulated rides in a workspace: simulated again bit for bit; a changed scenario reported.
+ridescope_gtest(test_workspace_simulated_window GUI SOURCES test_workspace_simulated_window.cpp LIBS ridescope::app Qt6::Test)
 # ridescope fleet on SQLite and on the fleet_postgres fixture's server (tests/importers).
 ridescope_gtest(test_cli_fleet SOURCES test_cli_fleet.cpp LIBS Qt6::Core PROPERTIES FIXTURES_REQUIRED fleet_postgres)
 add_dependencies(test_cli_fleet ridescope)

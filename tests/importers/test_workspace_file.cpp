@@ -152,8 +152,8 @@ TEST_F(WorkspaceFile, EveryMalformedKeyIsNamedWithTheFile) {
       {"version", undefined, "version: missing"},
       {"version", 1.5, "version: expected a whole number from 1"},
       {"version", s("1"), "version: expected a whole number from 1"},
-      {"version", 2, "version: version 2 is newer than this ridescope reads (1)"},
-      {"version", 1e50, "version: version 1e+50 is newer than this ridescope reads (1)"},
+      {"version", 3, "version: version 3 is newer than this ridescope reads (2)"},
+      {"version", 1e50, "version: version 1e+50 is newer than this ridescope reads (2)"},
       {"rides", undefined, "rides: missing"},
       {"rides", QJsonObject(), "rides: expected an array"},
       {"rides.1", 3, "rides[1]: expected an object"},
@@ -213,6 +213,88 @@ TEST_F(WorkspaceFile, EveryMalformedKeyIsNamedWithTheFile) {
         }
       },
       ImportError);
+}
+
+// A simulated ride is its scenario file, vehicle and seed (version 2); a workspace without
+// one is still written as version 1, and a version 1 file is read as before.
+TEST_F(WorkspaceFile, ASimulatedRideIsItsScenarioVehicleAndSeedInVersion2) {
+  const QString file = path(QStringLiteral("projects/work.rsw"));
+  Workspace w = full();
+  EXPECT_EQ(workspaceVersionFor(w), 1);
+  EXPECT_EQ(QJsonDocument::fromJson(workspaceJson(w, file)).object().value(QStringLiteral("version")).toInt(), 1);
+  WorkspaceRide sim;
+  sim.path = path(QStringLiteral("scenarios/pass.json"));
+  sim.sha256 = QString(64, u'9');
+  sim.simulation = WorkspaceSimulation{{WorkspaceVehicle::Kind::File, path(QStringLiteral("bikes/enduro.json"))},
+                                       9007199254740992ULL};  // 2^53, the largest seed a scenario holds
+  sim.time_offset_s = -3.5;
+  WorkspaceRide preset = sim;
+  preset.simulation = WorkspaceSimulation{{WorkspaceVehicle::Kind::Preset, QStringLiteral("reference")}, 0};
+  w.rides.push_back(sim);
+  w.rides.push_back(preset);
+  WorkspaceRide estimated;  // the estimate of the simulated ride: no file of its own
+  estimated.estimate = WorkspaceEstimate{2, {WorkspaceVehicle::Kind::Preset, QStringLiteral("reference")}};
+  estimated.distance_offset_m = 15.0;
+  w.rides.push_back(estimated);
+  w.not_saved = {QStringLiteral("sample (estimated): an estimated ride is not saved")};
+  EXPECT_EQ(workspaceVersionFor(w), 2);
+  const QJsonObject json = QJsonDocument::fromJson(workspaceJson(w, file)).object();
+  EXPECT_EQ(json.value(QStringLiteral("version")).toInt(), 2);
+  const QJsonObject entry = json.value(QStringLiteral("rides")).toArray().at(2).toObject();
+  EXPECT_EQ(entry.value(QStringLiteral("path")).toString(), QStringLiteral("../scenarios/pass.json"));
+  const QJsonObject simulation = entry.value(QStringLiteral("simulation")).toObject();
+  EXPECT_EQ(simulation.value(QStringLiteral("seed")).toDouble(), 9007199254740992.0);
+  EXPECT_EQ(simulation.value(QStringLiteral("vehicle")).toObject().value(QStringLiteral("file")).toString(),
+            QStringLiteral("../bikes/enduro.json"));
+  EXPECT_EQ(json.value(QStringLiteral("not_saved")).toArray().at(0).toString(), w.not_saved.at(0));
+  const QJsonObject e = json.value(QStringLiteral("rides")).toArray().at(4).toObject();
+  EXPECT_EQ(e.keys(), (QStringList{QStringLiteral("distance_offset_m"), QStringLiteral("estimated"),
+                                   QStringLiteral("time_offset_s")}));
+  EXPECT_EQ(e.value(QStringLiteral("estimated")).toObject().value(QStringLiteral("from")).toInt(), 2);
+  WorkspaceRide estimate_only = estimated;
+  estimate_only.estimate->from = 0;
+  EXPECT_EQ(workspaceVersionFor(Workspace{{full().rides[0], estimate_only}}), 2);
+  EXPECT_EQ(parseWorkspace(view(workspaceJson(w, file)), file), w);
+
+  // Version 1 holds no simulated ride: such an entry there is refused, not read as a ride file.
+  QJsonObject old = json;
+  old.insert(QStringLiteral("version"), 1);
+  try {
+    parseWorkspace(view(QJsonDocument(old).toJson()), QStringLiteral("work.rsw"));
+    ADD_FAILURE() << "accepted";
+  } catch (const ImportError& e) {
+    EXPECT_STREQ(e.what(), "work.rsw: rides[2].simulation: a simulated ride needs version 2, not 1");
+  }
+  const QJsonValue undefined(QJsonValue::Undefined);
+  const std::vector<BadKey> cases{
+      {"rides.2.simulation", s("yes"), "rides[2].simulation: expected an object"},
+      {"rides.2.simulation.vehicle", undefined, "rides[2].simulation.vehicle: missing"},
+      {"rides.2.simulation.vehicle", QJsonObject(), "rides[2].simulation.vehicle: expected either \"preset\" or \"file\""},
+      {"rides.2.simulation.seed", undefined, "rides[2].simulation.seed: missing"},
+      {"rides.2.simulation.seed", s("7"), "rides[2].simulation.seed: expected a whole number from 0 to 2^53"},
+      {"rides.2.simulation.seed", -1, "rides[2].simulation.seed: expected a whole number from 0 to 2^53"},
+      {"rides.2.simulation.seed", 2.5, "rides[2].simulation.seed: expected a whole number from 0 to 2^53"},
+      {"rides.2.simulation.seed", 1.8e16, "rides[2].simulation.seed: expected a whole number from 0 to 2^53"},
+      {"rides.4.estimated", 2, "rides[4].estimated: expected an object"},
+      {"rides.4.estimated.from", undefined, "rides[4].estimated.from: missing"},
+      {"rides.4.estimated.from", 4, "rides[4].estimated.from: expected the index of an earlier ride (0 to 3)"},
+      {"rides.4.estimated.from", 1.5, "rides[4].estimated.from: expected the index of an earlier ride (0 to 3)"},
+      {"rides.4.estimated.vehicle", undefined, "rides[4].estimated.vehicle: missing"},
+      {"rides.4.path", s("a.csv"), "rides[4].path: an estimated ride has none of its own"},
+      {"rides.4.simulation", QJsonObject(), "rides[4].simulation: an estimated ride has none of its own"},
+      {"rides.0.estimated", QJsonObject(), "rides[0].path: an estimated ride has none of its own"},
+      {"not_saved", s("sample"), "not_saved: expected an array of strings"},
+      {"not_saved.0", 4, "not_saved[0]: expected a string"},
+  };
+  for (const BadKey& c : cases) {
+    const QJsonValue bad = setAt(json, QString::fromUtf8(c.path).split(u'.'), c.value);
+    try {
+      parseWorkspace(view(QJsonDocument(bad.toObject()).toJson()), QStringLiteral("work.rsw"));
+      ADD_FAILURE() << "accepted: " << c.expected;
+    } catch (const ImportError& e) {
+      EXPECT_EQ(std::string(e.what()), "work.rsw: " + c.expected);
+    }
+  }
 }
 
 TEST_F(WorkspaceFile, TextThatIsNoWorkspaceIsRefusedWithTheFileNamed) {
