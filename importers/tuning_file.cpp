@@ -129,14 +129,14 @@ const std::array kKeys{
     PREPROCESSING(wheel_derivative_points, "-", kTwoThreeOrFive,
                   "Points of the difference for ω̇_ft, ω̇_rr: 2 (the frame ending at the sample), 3 or 5 (central)."),
     PREPROCESSING(wheel_accel_half_width, "samples", kNonNegative,
-                  "ω̇_ft, ω̇_rr, T_e and p are averaged over ± this many samples, the window cut at the steps of the "
-                  "wheel's commands (segment_mean.h); 0: no mean."),
+                  "The rear wheel's ω̇_rr and T_e are averaged over ± this many samples, the window cut at the steps "
+                  "of its commands (segment_mean.h); 0: no mean."),
     PREPROCESSING(command_step_torque_Nm, "N m", kNonNegative,
                   "A change of the engine torque by more than this between two samples starts a new segment of the "
                   "rear wheel's commands (so does a gear change)."),
     PREPROCESSING(command_step_pressure_Pa, "Pa", kNonNegative,
-                  "A change of a brake pressure by more than this between two samples starts a new segment of its "
-                  "wheel's commands."),
+                  "A change of the rear brake pressure by more than this between two samples starts a new segment of "
+                  "the rear wheel's commands."),
     PREPROCESSING(imu_frame_mean, "-", kBoolean,
                   "The IMU reports the mean over its frame (lags half a sample): its low-passes get one tap fewer."),
     // Wheel forces, section 2.3.4 (eq. 2.38–2.55).

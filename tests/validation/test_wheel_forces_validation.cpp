@@ -281,9 +281,11 @@ TEST_F(WheelForceValidation, EstimatesLieOnTheInputTimeBase) {
 // traction and braking, 2 % too high are 10 % of damage). On the rear wheel these were
 // raised by the CAN signals' quantisation: ω̇ of the ABS speeds (0.01 rad/s in 10 ms) is
 // ±30 N through the rotational mass of eq. 2.14 in first gear, T_e's 0.5 N m another ±18 N.
-// Averaging ω̇, T_e and p over ±2 samples within the segments of the commands
+// Averaging the rear wheel's ω̇ and T_e over ±2 samples within the segments of its commands
 // (segment_mean.h, PreprocessorSettings::wheel_accel_half_width) took FX_rr from RMS 33.5 N
-// and d_truth/d_est 0.63 (0.62) to the figures above. What is left:
+// and d_truth/d_est 0.63 (0.62) to the figures above; on a second ride (seed 23, the
+// rider's limits 2.5 and 5 m/s², the first speed pair 45–80 km/h) from 35.0 N and 0.73 to
+// 10.2 N and 0.90, FX_ft unchanged at 0.97. What is left:
 //   * short spikes at the steps of the simulated rider's commands: the brake pressure or
 //     the engine torque jumps within one 10 ms frame and the tyre's slip relaxes in 2–15 ms,
 //     so the truth, sampled at the frame's end, is still on its way while the rigid-wheel

@@ -46,8 +46,9 @@ std::array<int, kChannels> arrivalDelays(int M, int D1, int Dw, bool filter_omeg
   std::array<int, kChannels> d{};  // unfiltered: 0
   d[kAx] = d[kAz] = d[kRollRate] = d[kPitchRate] = d[kTravelFt] = d[kTravelRr] = M;
   d[kRollAccel] = d[kPitchAccel] = d[kTravelAccelFt] = d[kTravelAccelRr] = M + D1;
-  d[kOmegaDotFt] = d[kOmegaDotRr] = (filter_omega ? M : 0) + Dw + mean_h;
-  d[kPFt] = d[kPRr] = d[kTe] = mean_h;
+  d[kOmegaDotFt] = (filter_omega ? M : 0) + Dw;
+  d[kOmegaDotRr] = d[kOmegaDotFt] + mean_h;
+  d[kTe] = mean_h;
   d[kSlope] = d[kMass] = estimator_delay;
   return d;
 }
@@ -96,17 +97,13 @@ Preprocessor::Preprocessor(const VehicleParameters& vehicle, double sample_rate_
       dd_s_rr_(sample_rate_hz, 2, settings.derivative_points),
       d_omega_ft_(sample_rate_hz, 1, settings.wheel_derivative_points),
       d_omega_rr_(sample_rate_hz, 1, settings.wheel_derivative_points),
-      step_ft_((filter_omega_ ? (taps_ - 1) / 2 : 0) + d_omega_ft_.delay_samples()),
-      step_rr_(step_ft_.delay()),
-      mean_omega_dot_ft_(meanHalfWidth(settings)),
+      step_rr_((filter_omega_ ? (taps_ - 1) / 2 : 0) + d_omega_rr_.delay_samples()),
       mean_omega_dot_rr_(meanHalfWidth(settings)),
-      mean_p_ft_(meanHalfWidth(settings)),
-      mean_p_rr_(meanHalfWidth(settings)),
       mean_te_(meanHalfWidth(settings)),
       step_torque_Nm_(settings.command_step_torque_Nm),
       step_pressure_Pa_(settings.command_step_pressure_Pa),
       buffer_(arrivalDelays((taps_ - 1) / 2, d_roll_rate_.delay_samples(), d_omega_ft_.delay_samples(), filter_omega_,
-                            mean_omega_dot_ft_.delay_samples(), settings.estimator_delay_samples)),
+                            mean_omega_dot_rr_.delay_samples(), settings.estimator_delay_samples)),
       in_(kChannels, 0.0),
       out_(kChannels, 0.0) {}
 
@@ -127,20 +124,19 @@ PreprocessedSample Preprocessor::push(const OnboardSample& s) {
   in_[kGear] = static_cast<double>(s.gear);
   in_[kOmegaFt] = s.omega_ft_radps;
   in_[kOmegaRr] = s.omega_rr_radps;
-  // ω̇ within the segments of each wheel's commands (segment_mean.h). The difference
-  // quotients of the first samples have no earlier speed and count as unknown.
+  // The rear wheel's ω̇ and T_e within the segments of its commands (segment_mean.h). The
+  // difference quotients of the first samples have no earlier speed and count as unknown.
   const bool first = count_ == 0;
-  const bool step_ft = !first && std::abs(s.p_ft_Pa - previous_.p_ft_Pa) > step_pressure_Pa_;
   const bool step_rr = !first && (std::abs(s.Te_Nm - previous_.Te_Nm) > step_torque_Nm_ ||
                                   std::abs(s.p_rr_Pa - previous_.p_rr_Pa) > step_pressure_Pa_ || s.gear != previous_.gear);
   previous_ = s;
   const bool omega_dot_known = count_ >= d_omega_ft_.points() - 1 + (filter_omega_ ? taps_ - 1 : 0);
   const double omega_dot_ft = d_omega_ft_.push(filter_omega_ ? lp_omega_ft_.push(s.omega_ft_radps) : s.omega_ft_radps);
   const double omega_dot_rr = d_omega_rr_.push(filter_omega_ ? lp_omega_rr_.push(s.omega_rr_radps) : s.omega_rr_radps);
-  in_[kOmegaDotFt] = mean_omega_dot_ft_.push(omega_dot_ft, omega_dot_known, step_ft_.push(step_ft ? 1.0 : 0.0) != 0.0);
+  in_[kOmegaDotFt] = omega_dot_ft;
   in_[kOmegaDotRr] = mean_omega_dot_rr_.push(omega_dot_rr, omega_dot_known, step_rr_.push(step_rr ? 1.0 : 0.0) != 0.0);
-  in_[kPFt] = mean_p_ft_.push(s.p_ft_Pa, true, step_ft);
-  in_[kPRr] = mean_p_rr_.push(s.p_rr_Pa, true, step_rr);
+  in_[kPFt] = s.p_ft_Pa;
+  in_[kPRr] = s.p_rr_Pa;
   in_[kTe] = mean_te_.push(s.Te_Nm, true, step_rr);
   // ω_y and θ̈ for the pitch inertia; a ride without the channel has no pitch part.
   in_[kPitchRate] = lp_pitch_rate_.push(std::isfinite(s.pitch_rate_radps) ? s.pitch_rate_radps : 0.0);
@@ -191,11 +187,9 @@ void Preprocessor::reset() {
     f->reset();
   }
   for (Differentiator* d : {&d_roll_rate_, &d_pitch_rate_, &dd_s_ft_, &dd_s_rr_, &d_omega_ft_, &d_omega_rr_}) d->reset();
-  step_ft_.reset();
   step_rr_.reset();
-  mean_omega_dot_ft_.reset();
   mean_omega_dot_rr_.reset();
-  for (SegmentMean* m : {&mean_p_ft_, &mean_p_rr_, &mean_te_}) m->reset();
+  mean_te_.reset();
   previous_ = {};
   buffer_.reset();
   count_ = 0;

@@ -24,10 +24,10 @@
 //   * ω̇_ft, ω̇_rr: differences (wheel_derivative_points, delay d_w: 0 for the backward
 //     difference) of the ABS wheel speeds, low-passed at wheel_speed_cutoff_hz when it is
 //     set, for the wheel dynamics of eq. 2.55 and the rotational mass of eq. 2.14 (delay
-//     M + d_w; unfiltered as in Table 2.1: d_w), then averaged within the segments of the
-//     wheel's commands (wheel_accel_half_width h, segment_mean.h; delay + h);
-//   * v, φ, gear, n_e: unfiltered (delay 0); p, T_e: averaged within the segments of the
-//     commands as ω̇ is (delay h);
+//     M + d_w; unfiltered as in Table 2.1: d_w); the rear wheel's then averaged within the
+//     segments of its commands (wheel_accel_half_width h, segment_mean.h; delay + h);
+//   * v, φ, p, gear, n_e: unfiltered (delay 0); T_e: averaged within the segments of the
+//     rear wheel's commands as its ω̇ is (delay h);
 //   * slope α and mass m: from their estimators, which arrive estimator_delay_samples late.
 // The IMU's signals (a_x, a_z, ω_x, ω_y) are the means over their frame (imu_frame_mean):
 // their low-passes have N − 1 taps, delay M − ½, which with the IMU's own half sample is M.
@@ -120,14 +120,16 @@ struct PreprocessorSettings {
   // torque are the ones of that frame; a central difference takes in ω[n+1], i.e. the
   // response to the next frame's commands (a spike of ±100–300 N at each step of them).
   int wheel_derivative_points = 2;
-  // ω̇_ft, ω̇_rr, and the commands themselves (T_e, p_ft, p_rr, whose CAN signals carry
-  // their own quantisation: ±0.5 N m of T_e is ±18 N on the rear wheel in first gear),
-  // are then averaged over ±wheel_accel_half_width samples of their own segment of the
-  // commands (segment_mean.h): a new segment starts where the engine torque
-  // changes by more than command_step_torque_Nm, a brake pressure by more than
-  // command_step_pressure_Pa or the gear changes (the rear wheel; the front wheel's only
-  // command is its brake). 0: no mean. The steps lie above the CAN signals' own steps
-  // (0.5 N m, 0.01 bar): two quanta of the torque, five of the pressure.
+  // The rear wheel's ω̇_rr and the engine torque T_e are then averaged over
+  // ±wheel_accel_half_width samples of their own segment of the rear wheel's commands
+  // (segment_mean.h): a new segment starts where T_e changes by more than
+  // command_step_torque_Nm, the rear brake pressure by more than command_step_pressure_Pa
+  // or the gear changes. 0: no mean. The rotational mass of eq. 2.14 (5–10 kg m² in the
+  // low gears) turns the ABS speed's quantum into ±30 N, T_e's 0.5 N m into ±18 N; the
+  // front wheel's 0.6 kg m² keeps its ω̇ below 2 N a quantum, and there ω̇ carries the
+  // tyre's slip under braking, which a mean would smear (on a second ride the front's
+  // damage ratio went from 0.97 to 1.13 with it). The steps lie above the CAN signals' own
+  // steps (0.5 N m, 0.01 bar): two quanta of the torque, five of the pressure.
   double command_step_torque_Nm = 1.0;
   double command_step_pressure_Pa = 5000.0;
   int wheel_accel_half_width = 2;
@@ -193,8 +195,8 @@ class Preprocessor {
   bool filter_omega_;
   Differentiator d_roll_rate_, d_pitch_rate_, dd_s_ft_, dd_s_rr_, d_omega_ft_, d_omega_rr_;
   // The command steps, delayed to the instant of ω̇ as it leaves its differentiator.
-  DelayLine step_ft_, step_rr_;
-  SegmentMean mean_omega_dot_ft_, mean_omega_dot_rr_, mean_p_ft_, mean_p_rr_, mean_te_;
+  DelayLine step_rr_;
+  SegmentMean mean_omega_dot_rr_, mean_te_;
   double step_torque_Nm_, step_pressure_Pa_;
   OnboardSample previous_{};
   SignalBuffer buffer_;
