@@ -3,6 +3,9 @@
 #include "importers/atomic_file.h"
 #include "ridescope/engine/channel_catalog.h"
 
+#include <QDateTime>
+#include <QTimeZone>
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -35,6 +38,22 @@ std::string shortNumber(double v) {
   char text[32];
   const auto r = std::to_chars(text, text + sizeof text, v, std::chars_format::general, 12);
   return std::string(text, r.ptr);
+}
+
+// An ISO 8601 time in milliseconds since 1970-01-01T00:00:00Z (one without a zone is
+// UTC, as RideMetadata::start_time_utc says); nullopt for anything else.
+std::optional<std::int64_t> utcMs(const std::string& iso) {
+  QDateTime dt = QDateTime::fromString(QString::fromStdString(iso), Qt::ISODateWithMs);
+  if (!dt.isValid()) return std::nullopt;
+  if (dt.timeSpec() == Qt::LocalTime) dt.setTimeZone(QTimeZone::utc());
+  return dt.toMSecsSinceEpoch();
+}
+
+// "2024-05-17T08:30:15.250Z"
+std::string isoUtcMs(std::int64_t ms) {
+  return QDateTime::fromMSecsSinceEpoch(ms, QTimeZone::utc())
+      .toString(QStringLiteral("yyyy-MM-dd'T'HH:mm:ss.zzz'Z'"))
+      .toStdString();
 }
 
 // A keyword or value as stored: up to the first NUL, without surrounding blanks, and a
@@ -220,6 +239,14 @@ Rpc3ParseResult parseRpc3(std::string_view bytes, const Rpc3ParseConfig& config,
                 "'" + data_type + "' is not read (SHORT_INTEGER or FLOATING_POINT are)");
   }
   const bool integers = data_type == "SHORT_INTEGER";
+  std::optional<std::int64_t> start_ms;
+  if (const std::string* start = header.find(kRpc3StartTimeKeyword)) {
+    start_ms = utcMs(*start);
+    if (!start_ms) {
+      header.failAt(kRpc3StartTimeKeyword,
+                    "'" + *start + "' is not an ISO 8601 UTC time (YYYY-MM-DDTHH:MM:SS.sssZ)");
+    }
+  }
   const auto channels = static_cast<std::size_t>(header.integer("CHANNELS", 1, 4096));
   const double dt = header.real("DELTA_T");
   if (!(dt > 0.0)) header.failAt("DELTA_T", "the sample interval must be > 0");
@@ -322,6 +349,7 @@ Rpc3ParseResult parseRpc3(std::string_view bytes, const Rpc3ParseConfig& config,
   }
   result.ride.metadata.source_path = source;
   result.ride.metadata.format = "rpc3";
+  if (start_ms) result.ride.metadata.start_time_utc = isoUtcMs(*start_ms);
   result.header = header.pairs();
   return result;
 }
@@ -431,6 +459,13 @@ void writeRpc3(QIODevice& out, const ChannelTable& table, const Rpc3WriteOptions
       {"PART.CHAN_1", "1"},
       {"PART.NCHAN_1", std::to_string(channels)},
   };
+  // The first point's instant, after OPERATION (the table's t = 0 is the start's).
+  if (options.start_time_utc) {
+    if (const std::optional<std::int64_t> start = utcMs(*options.start_time_utc)) {
+      const std::int64_t first = *start + std::llround(table.t_s.front() * 1000.0);
+      records.insert(records.begin() + 6, {kRpc3StartTimeKeyword, isoUtcMs(first)});
+    }
+  }
   for (std::size_t c = 0; c < channels; ++c) {
     const TableColumn& column = table.columns[c];
     const auto [lo, hi] = std::minmax_element(column.values.begin(), column.values.end());

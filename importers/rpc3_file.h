@@ -11,6 +11,12 @@
 // points are 16-bit integers (DATA_TYPE SHORT_INTEGER; value = integer · SCALE.CHAN_n) or
 // 32-bit IEEE floats (FLOATING_POINT), little-endian (FORMAT BINARY or
 // BINARY_IEEE_LITTLE_END) or big-endian (BINARY_IEEE_BIG_END).
+//
+// The format keeps only DELTA_T, not when the first point was measured; ridescope keeps
+// that in a keyword of its own, RIDESCOPE_START_TIME, an ISO 8601 UTC time to the
+// millisecond ("2024-05-17T08:30:15.250Z"). Other readers skip a keyword they do not know.
+// (DATE is left alone: writers give it in forms of their own, "22-Feb-2000 10:20:11" or
+// "10:20:11 22-2-2000", as the file's date, and to the second.)
 
 #include "importers/channel_table.h"
 #include "importers/import_error.h"
@@ -19,6 +25,7 @@
 #include <QIODevice>
 #include <QString>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -32,7 +39,7 @@ struct Rpc3ParseConfig {
 };
 
 struct Rpc3ParseResult {
-  Ride ride;  // one time base t = k · DELTA_T from 0
+  Ride ride;  // one time base t = k · DELTA_T from 0; start_time_utc from RIDESCOPE_START_TIME
   std::vector<ImportWarning> warnings;
   // Every header record in file order (keyword, value), for callers that need more.
   std::vector<std::pair<std::string, std::string>> header;
@@ -43,7 +50,9 @@ struct Rpc3ParseResult {
 // channel (channels.md) → that channel, its UNITS.CHAN_n converted to SI by the unit table;
 // any other name → an extra channel in the unit the file gives. Throws ImportError naming
 // the file and the keyword and header record ("FILE: DELTA_T (header record 6): …") or the
-// byte offset of the data at fault; ImportCanceled when `progress` returns false.
+// byte offset of the data at fault; ImportCanceled when `progress` returns false. A
+// RIDESCOPE_START_TIME that is not an ISO 8601 time is refused like a bad number; the
+// ride's start_time_utc is then the instant of t = 0, written as the writer writes it.
 Rpc3ParseResult parseRpc3(std::string_view bytes, const Rpc3ParseConfig& config,
                           const ImportProgress& progress = {});
 
@@ -55,7 +64,14 @@ struct Rpc3WriteOptions {
   int frames_per_group = 1;                              // a power of two
   std::string time_type = "RESPONSE";                    // TIME_TYPE: RESPONSE, DRIVE, …
   std::string operation = "ridescope";                   // OPERATION: what made the file
+  // The UTC instant (ISO 8601) of t = 0 of the table's times, the ride's
+  // RideMetadata::start_time_utc: the first point's instant, start + t_s[0], is written as
+  // RIDESCOPE_START_TIME, to the millisecond. None, or one that is not ISO 8601: no keyword.
+  std::optional<std::string> start_time_utc;
 };
+
+// The keyword of the first point's UTC time (see the top of this file).
+inline constexpr const char* kRpc3StartTimeKeyword = "RIDESCOPE_START_TIME";
 
 // The 16-bit full scale this writer uses (INT_FULL_SCALE, MTS's default 2^15 − 16).
 inline constexpr int kRpc3IntFullScale = 32752;

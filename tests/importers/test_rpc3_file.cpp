@@ -1,7 +1,8 @@
 // MTS RPC III time histories: the reference files of tests/data/rpc (written by
 // make_reference_rpc.py from the format description, not by this code) read back to the
 // script's formulas; the writer's files read back within the SHORT_INTEGER quantisation;
-// and the files the reader must refuse, with the keyword or byte offset named.
+// the first point's UTC time comes back through RIDESCOPE_START_TIME; and the files the
+// reader must refuse, with the keyword or byte offset named.
 
 #include "importers/atomic_file.h"
 #include "importers/ride_loader.h"
@@ -19,6 +20,8 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace ridescope {
 namespace {
@@ -105,6 +108,9 @@ TEST(Rpc3Reference, BigEndianFloatsWithSamplesAndQuotedDescription) {
   EXPECT_EQ(left.unit(), "mm");
   EXPECT_EQ(s_ft.name(), "s_ft");
   EXPECT_EQ(s_ft.unit(), "m");
+  // The script's RIDESCOPE_START_TIME, to the millisecond; its DATE is kept, not read.
+  EXPECT_EQ(r.ride.metadata.start_time_utc, "2000-02-22T10:20:11.500Z");
+  EXPECT_EQ(*r.value("DATE"), "22-Feb-2000  10:20:11");
   ASSERT_EQ(left.size(), 300u);  // SAMPLES, not FRAMES · PTS_PER_FRAME = 384
   EXPECT_DOUBLE_EQ(left.time_s()[299], 2.99);  // DELTA_T 1.0D-02
   for (std::size_t i : {0u, 127u, 128u, 255u, 256u, 299u}) {
@@ -116,6 +122,9 @@ TEST(Rpc3Reference, BigEndianFloatsWithSamplesAndQuotedDescription) {
 TEST(Rpc3Reference, RideLoaderOpensTheRpcSuffixes) {
   const LoadedRide loaded = loadRideFile(RIDESCOPE_TEST_DATA_DIR "/rpc/short_integer.rsp");
   EXPECT_EQ(loaded.ride.metadata.format, "rpc3");
+  EXPECT_FALSE(loaded.ride.metadata.start_time_utc.has_value());  // no RIDESCOPE_START_TIME
+  EXPECT_EQ(loadRideFile(RIDESCOPE_TEST_DATA_DIR "/rpc/float_big_endian.tim").ride.metadata.start_time_utc,
+            "2000-02-22T10:20:11.500Z");
   EXPECT_EQ(loaded.ride.metadata.source_sha256.size(), 64u);
   EXPECT_TRUE(loaded.ride.has("Fz front"));
   EXPECT_EQ(loadRideFile(RIDESCOPE_TEST_DATA_DIR "/rpc/float_big_endian.tim").ride.channels().size(), 2u);
@@ -193,6 +202,125 @@ TEST(Rpc3RoundTrip, FloatingPointComesBackAsFloat32) {
     for (std::size_t k = 0; k < 777; ++k) {
       ASSERT_EQ(r.ride.channels()[c].values()[k], static_cast<double>(static_cast<float>(table.columns[c].values[k])));
     }
+  }
+}
+
+std::vector<double> valuesOf(const Channel& c) { return {c.values().begin(), c.values().end()}; }
+
+// The header as a reader that knows only the layout sees it: NUM_HEADER_BLOCKS and
+// NUM_PARAMS from the bytes, every keyword of the NUM_PARAMS records, and whether the rest
+// of the blocks is NUL.
+struct RawHeader {
+  std::size_t blocks = 0;
+  std::size_t params = 0;
+  std::vector<std::string> keywords;
+  std::vector<std::string> values;
+  bool nul_after_params = true;
+};
+
+RawHeader rawHeader(const QByteArray& bytes) {
+  RawHeader h;
+  const auto text = [&bytes](qsizetype at, std::size_t n) {
+    const char* p = bytes.constData() + at;
+    return std::string(p, strnlen(p, n));
+  };
+  h.blocks = std::stoul(text(128 + 32, 96));
+  h.params = std::stoul(text(256 + 32, 96));
+  for (std::size_t r = 0; r < h.params; ++r) {
+    h.keywords.push_back(text(static_cast<qsizetype>(r * 128), 32));
+    h.values.push_back(text(static_cast<qsizetype>(r * 128 + 32), 96));
+  }
+  for (std::size_t at = h.params * 128; at < h.blocks * 512; ++at) {
+    if (bytes[static_cast<qsizetype>(at)] != '\0') h.nul_after_params = false;
+  }
+  return h;
+}
+
+TEST(Rpc3StartTime, RoundTripKeepsTheFirstPointsTimeToTheMillisecond) {
+  ChannelTable table = testTable(600);
+  Rpc3WriteOptions options;
+  options.start_time_utc = "2024-05-17T08:30:15.25Z";
+  Rpc3ParseResult r = parse(written(table, options));
+  EXPECT_EQ(*r.value(kRpc3StartTimeKeyword), "2024-05-17T08:30:15.250Z");
+  EXPECT_EQ(r.ride.metadata.start_time_utc, "2024-05-17T08:30:15.250Z");
+  // A table from t = 12.345 s of the ride (a range): the file's t = 0 is 12.345 s later.
+  for (double& t : table.t_s) t += 12.345;
+  r = parse(written(table, options));
+  EXPECT_EQ(r.ride.metadata.start_time_utc, "2024-05-17T08:30:27.595Z");
+  // Across midnight and the year; a start without a zone is UTC.
+  table = testTable(600);
+  for (double& t : table.t_s) t += 0.2;
+  options.start_time_utc = "2024-12-31T23:59:59.900";
+  r = parse(written(table, options));
+  EXPECT_EQ(r.ride.metadata.start_time_utc, "2025-01-01T00:00:00.100Z");
+  // The values are those of a file without the keyword.
+  options.start_time_utc.reset();
+  const Rpc3ParseResult plain = parse(written(table, options));
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(valuesOf(r.ride.channels()[c]), valuesOf(plain.ride.channels()[c]));
+}
+
+TEST(Rpc3StartTime, WithoutAStartTimeThereIsNoKeyword) {
+  const QByteArray bytes = written(testTable(300), {});
+  const Rpc3ParseResult r = parse(bytes);
+  EXPECT_EQ(r.value(kRpc3StartTimeKeyword), nullptr);
+  EXPECT_FALSE(r.ride.metadata.start_time_utc.has_value());
+  EXPECT_FALSE(bytes.contains(kRpc3StartTimeKeyword));
+  // A start that is not ISO 8601 is not written (nothing to stand for).
+  Rpc3WriteOptions options;
+  options.start_time_utc = "yesterday";
+  EXPECT_FALSE(parse(written(testTable(300), options)).ride.metadata.start_time_utc.has_value());
+}
+
+TEST(Rpc3StartTime, TheRecordThatOpensANinthHeaderBlockIsCountedAndRead) {
+  // Two channels: 20 records and 6 a channel fill 8 blocks exactly; the start time is the
+  // 33rd record, the first of a ninth block, and the data move 512 bytes on.
+  ChannelTable table = testTable(1000);
+  table.columns.resize(2);
+  Rpc3WriteOptions options;
+  const QByteArray without = written(table, options);
+  options.start_time_utc = "2024-05-17T08:30:15.250Z";
+  const QByteArray with = written(table, options);
+  const RawHeader a = rawHeader(without), b = rawHeader(with);
+  EXPECT_EQ(a.params, 32u);
+  EXPECT_EQ(a.blocks, 8u);
+  EXPECT_EQ(b.params, 33u);
+  EXPECT_EQ(b.blocks, 9u);
+  EXPECT_TRUE(a.nul_after_params);
+  EXPECT_TRUE(b.nul_after_params);
+  EXPECT_EQ(with.size(), without.size() + 512);
+  EXPECT_EQ(with.mid(9 * 512), without.mid(8 * 512));  // the same data after the header
+  // The raw records: the keyword after OPERATION, every other keyword as before.
+  ASSERT_EQ(b.keywords.size(), 33u);
+  EXPECT_EQ(b.keywords[5], "OPERATION");
+  EXPECT_EQ(b.keywords[6], kRpc3StartTimeKeyword);
+  EXPECT_EQ(b.values[6], "2024-05-17T08:30:15.250Z");
+  std::vector<std::string> others = b.keywords;
+  others.erase(others.begin() + 6);
+  EXPECT_EQ(others, a.keywords);
+  // The first point of FZ_ft at byte 9 · 512: round(value / SCALE), SCALE = peak / 32752.
+  double peak = 0.0;
+  for (double y : table.columns[0].values) peak = std::max(peak, std::abs(y));
+  std::int16_t first = 0;
+  std::memcpy(&first, with.constData() + 9 * 512, 2);
+  EXPECT_EQ(first, static_cast<std::int16_t>(std::lround(table.columns[0].values[0] / (peak / 32752.0))));
+  const Rpc3ParseResult r = parse(with);
+  EXPECT_EQ(r.header.size(), 33u);
+  EXPECT_EQ(r.ride.metadata.start_time_utc, "2024-05-17T08:30:15.250Z");
+  ASSERT_EQ(r.ride.channels().size(), 2u);
+  EXPECT_EQ(valuesOf(r.ride.channels()[1]), valuesOf(parse(without).ride.channels()[1]));
+}
+
+TEST(Rpc3StartTime, AMalformedStartTimeIsRefusedNamingTheKeyword) {
+  Rpc3WriteOptions options;
+  options.start_time_utc = "2024-05-17T08:30:15.250Z";
+  const QByteArray good = written(testTable(300), options);
+  for (const char* bad : {"17.05.2024 08:30:15", "2024-13-17T08:30:15Z", "2024-05-17T08:30:15.250Zoo", ""}) {
+    SCOPED_TRACE(bad);
+    QByteArray bytes = good;
+    setValue(bytes, kRpc3StartTimeKeyword, bad);
+    // Record 7: FORMAT, NUM_HEADER_BLOCKS, NUM_PARAMS, FILE_TYPE, TIME_TYPE, OPERATION.
+    EXPECT_EQ(refusal(bytes), std::string("bad.rsp: RIDESCOPE_START_TIME (header record 7): '") + bad +
+                                  "' is not an ISO 8601 UTC time (YYYY-MM-DDTHH:MM:SS.sssZ)");
   }
 }
 

@@ -13,7 +13,9 @@ short_integer.rsp -- FORMAT BINARY (little-endian), DATA_TYPE SHORT_INTEGER, 3 c
     value = raw * SCALE.CHAN_c.
 float_big_endian.tim -- FORMAT BINARY_IEEE_BIG_END, DATA_TYPE FLOATING_POINT, 2 channels,
     PTS_PER_FRAME 128, PTS_PER_GROUP 256 (2 frames a group), FRAMES 3, SAMPLES 300 (the
-    number of real points, a keyword some writers add), the rest of the last group zeros.
+    number of real points, a keyword some writers add), the rest of the last group zeros;
+    DATE in MTS's form and RIDESCOPE_START_TIME (ISO 8601 UTC, the first point's time, to
+    a tenth of a second: "2000-02-22T10:20:11.5Z").
     Value of channel c at point i: (c * 1000 + i) / 8 (exact in float32).
 """
 
@@ -80,6 +82,7 @@ def float_big_endian():
     params = [("FILE_TYPE", "TIME_HISTORY"), ("TIME_TYPE", "DRIVE"), ("DELTA_T", "1.0D-02"), ("CHANNELS", 2),
               ("DATA_TYPE", "FLOATING_POINT"), ("PTS_PER_FRAME", ppf), ("PTS_PER_GROUP", ppg),
               ("FRAMES", frames), ("SAMPLES", points), ("DATE", "22-Feb-2000  10:20:11"),
+              ("RIDESCOPE_START_TIME", "2000-02-22T10:20:11.5Z"),
               ("DESC.CHAN_1", '"Left longitudinal axis"'), ("UNITS.CHAN_1", "mm"), ("SCALE.CHAN_1", 1),
               ("DESC.CHAN_2", "s_ft"), ("UNITS.CHAN_2", "mm"), ("SCALE.CHAN_2", 1)]
     data = b""
