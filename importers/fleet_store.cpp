@@ -1,8 +1,10 @@
 #include "importers/fleet_store.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -233,6 +235,7 @@ struct FleetStore::Impl {
   QString url;
   QString connection;
   bool sqlite = false;
+  bool read_only = false;
   FleetLayout layout;
   std::int64_t next_profile_id = 1;  // one more than the store's largest
   std::int64_t next_group_id = 1;
@@ -249,6 +252,13 @@ struct FleetStore::Impl {
   std::map<std::tuple<int, QString, QString>, std::unique_ptr<QSqlQuery>> rows_statements;
 
   QSqlDatabase db() const { return QSqlDatabase::database(connection, false); }
+
+  // What a read-only store cannot do.
+  void refuseWrite(const QString& what) const {
+    if (read_only) {
+      throw FleetStoreError(QStringLiteral("%1: opened read-only, and %2 would write to it").arg(url, what).toStdString());
+    }
+  }
 
   [[noreturn]] void fail(const QString& what, const QSqlError& error) const {
     throw FleetStoreError(QStringLiteral("%1: %2: %3").arg(url, what, error.text()).toStdString());
@@ -442,6 +452,8 @@ struct FleetStore::Impl {
     while (q.next()) partial.push_back(q.value(0).toLongLong());
     q.finish();
     if (partial.empty()) return;
+    refuseWrite(QStringLiteral("the profiles asked for share %1 group(s) with other profiles, which must be split first "
+                               "(the store's groups)").arg(partial.size()));
     const bool own = !in_transaction;
     if (own) beginTransaction();
     try {
@@ -498,19 +510,34 @@ struct FleetStore::Impl {
   }
 };
 
-FleetStore::FleetStore(const QString& url) : url_(url), impl_(std::make_unique<Impl>()) {
+QString fleetUrlWithoutPassword(const QString& url) {
+  // The user information's ":PASSWORD", up to the last '@' (a password may hold one).
+  static const QRegularExpression password(QStringLiteral("^(postgres(?:ql)?://[^:@/]*):.*@"));
+  QString shown = url;
+  return shown.replace(password, QStringLiteral("\\1@"));
+}
+
+FleetStore::FleetStore(const QString& url, FleetStoreMode mode) : url_(url), impl_(std::make_unique<Impl>()) {
   static std::atomic<int> counter{0};
-  impl_->url = url;
+  impl_->url = fleetUrlWithoutPassword(url);
+  impl_->read_only = mode == FleetStoreMode::ReadOnly;
   impl_->connection = QStringLiteral("ridescope-fleet-%1").arg(++counter);
   QSqlDatabase db;
   if (url.startsWith(QLatin1String("sqlite:"))) {
+    const QString path = url.mid(7);
+    const QFileInfo file(path);
+    // A file that cannot be written (mode 0444, a read-only medium) is read, never written.
+    if (file.exists() && !file.isWritable()) impl_->read_only = true;
+    if (impl_->read_only && !file.exists()) throw FleetStoreError(url.toStdString() + ": no such file");
     db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), impl_->connection);
-    db.setDatabaseName(url.mid(7));
+    db.setDatabaseName(path);
+    // Explicitly, for where the file's mode does not stop a write (as root).
+    if (impl_->read_only) db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
     impl_->sqlite = true;
   } else if (url.startsWith(QLatin1String("postgresql://")) || url.startsWith(QLatin1String("postgres://"))) {
     const QUrl u(url);
     if (!u.isValid() || u.host().isEmpty() || u.path().size() < 2) {
-      throw FleetStoreError(url.toStdString() + ": expected postgresql://USER@HOST:PORT/DBNAME");
+      throw FleetStoreError(impl_->url.toStdString() + ": expected postgresql://USER@HOST:PORT/DBNAME");
     }
     db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), impl_->connection);
     db.setHostName(u.host());
@@ -519,18 +546,18 @@ FleetStore::FleetStore(const QString& url) : url_(url), impl_(std::make_unique<I
     db.setPassword(u.password());
     db.setDatabaseName(u.path().mid(1));
   } else {
-    throw FleetStoreError(url.toStdString() + ": expected sqlite:PATH or postgresql://USER@HOST:PORT/DBNAME");
+    throw FleetStoreError(impl_->url.toStdString() + ": expected sqlite:PATH or postgresql://USER@HOST:PORT/DBNAME");
   }
   if (!db.isValid()) {
     const QString driver = db.driverName();
     QSqlDatabase::removeDatabase(impl_->connection);
-    throw FleetStoreError(url.toStdString() + ": the Qt SQL driver " + driver.toStdString() + " is not installed");
+    throw FleetStoreError(impl_->url.toStdString() + ": the Qt SQL driver " + driver.toStdString() + " is not installed");
   }
   if (!db.open()) {
     const QSqlError error = db.lastError();
     db = QSqlDatabase();
     QSqlDatabase::removeDatabase(impl_->connection);
-    throw FleetStoreError(QStringLiteral("%1: cannot open: %2").arg(url, error.text()).toStdString());
+    throw FleetStoreError(QStringLiteral("%1: cannot open: %2").arg(impl_->url, error.text()).toStdString());
   }
   try {
     if (impl_->sqlite) {
@@ -542,6 +569,9 @@ FleetStore::FleetStore(const QString& url) : url_(url), impl_(std::make_unique<I
     }
     // A store of another schema version is refused, naming it.
     const QStringList tables = db.tables();
+    if (impl_->read_only && !tables.contains(QStringLiteral("fleet_meta"))) {
+      throw FleetStoreError(impl_->url.toStdString() + ": not a fleet store (it has no fleet_meta table), and it is opened read-only");
+    }
     if (tables.contains(QStringLiteral("fleet_meta")) || tables.contains(QStringLiteral("profiles"))) {
       int version = 1;  // before the version was kept
       if (tables.contains(QStringLiteral("fleet_meta"))) {
@@ -551,19 +581,21 @@ FleetStore::FleetStore(const QString& url) : url_(url), impl_(std::make_unique<I
       if (version != kSchemaVersion) {
         throw FleetStoreError(QStringLiteral("%1: a fleet store of schema version %2; this ridescope reads version %3 only "
                                              "(ingest the profiles into a new store)")
-                                  .arg(url)
+                                  .arg(impl_->url)
                                   .arg(version)
                                   .arg(kSchemaVersion)
                                   .toStdString());
       }
     }
-    for (const Table& t : kSchema) {
-      QString sql = QString::fromLatin1(t.sql);
-      if (t.clustered && impl_->sqlite) sql += QStringLiteral(" WITHOUT ROWID");
-      impl_->run(sql);
+    if (!impl_->read_only) {
+      for (const Table& t : kSchema) {
+        QString sql = QString::fromLatin1(t.sql);
+        if (t.clustered && impl_->sqlite) sql += QStringLiteral(" WITHOUT ROWID");
+        impl_->run(sql);
+      }
+      impl_->run(QStringLiteral("INSERT INTO fleet_meta (key, value) VALUES ('schema_version', '%1') ON CONFLICT (key) DO NOTHING")
+                     .arg(kSchemaVersion));
     }
-    impl_->run(QStringLiteral("INSERT INTO fleet_meta (key, value) VALUES ('schema_version', '%1') ON CONFLICT (key) DO NOTHING")
-                   .arg(kSchemaVersion));
     impl_->run(QStringLiteral("CREATE TEMPORARY TABLE IF NOT EXISTS run_inputs (input_sha256 VARCHAR(64) PRIMARY KEY)"));
     impl_->run(QStringLiteral("CREATE TEMPORARY TABLE IF NOT EXISTS run_groups (group_id BIGINT PRIMARY KEY)"));
     impl_->load();
@@ -585,6 +617,8 @@ FleetStore::~FleetStore() {
   }
   QSqlDatabase::removeDatabase(impl_->connection);
 }
+
+bool FleetStore::readOnly() const { return impl_->read_only; }
 
 void FleetStore::begin() { impl_->beginTransaction(); }
 
@@ -660,6 +694,7 @@ bool FleetStore::ingest(const FleetProfile& profile, const std::string& vehicle_
     field_query.finish();
   }
 
+  impl_->refuseWrite(QStringLiteral("adding profile ") + QString::fromStdString(profile.input_sha256));
   // One transaction of its own where the caller has none.
   const bool own = !impl_->in_transaction;
   if (own) impl_->beginTransaction();

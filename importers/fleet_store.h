@@ -64,17 +64,28 @@ struct FleetLayout {
   std::map<std::string, Bins> rainflow;  // by component
 };
 
+// `url` as it may be shown: a postgresql:// URL without its password, any other unchanged.
+// Every FleetStoreError names the store so.
+QString fleetUrlWithoutPassword(const QString& url);
+
+// How a store is opened. ReadOnly: nothing is ever written (an SQLite file is opened
+// read-only, QSQLITE_OPEN_READONLY), the schema must be there, and what would need a write
+// (an ingest, a group to split) throws FleetStoreError naming the store.
+enum class FleetStoreMode { ReadWrite, ReadOnly };
+
 class FleetStore {
  public:
   // `url`: "sqlite:PATH" or "postgresql://USER[:PASSWORD]@HOST[:PORT]/DBNAME". Creates the
   // schema where it is missing. Throws FleetStoreError, also for a store of another schema
-  // version (naming the URL and the version).
-  explicit FleetStore(const QString& url);
+  // version (naming the URL and the version). An SQLite file that is not writable is
+  // opened read-only whatever `mode` says.
+  explicit FleetStore(const QString& url, FleetStoreMode mode = FleetStoreMode::ReadWrite);
   ~FleetStore();
   FleetStore(const FleetStore&) = delete;
   FleetStore& operator=(const FleetStore&) = delete;
 
   const QString& url() const { return url_; }
+  bool readOnly() const;
 
   // Many ingests in one transaction: far faster, and all or nothing.
   void begin();
