@@ -4,7 +4,10 @@
 #include "widgets/figure_export.h"
 #include "widgets/fleet_views.h"
 
+#include <QAction>
 #include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -20,6 +23,7 @@
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include <set>
@@ -43,6 +47,30 @@ QWidget* viewTab(QWidget* view, const std::vector<std::pair<QString, QComboBox*>
 }
 
 }  // namespace
+
+FleetDatabaseDialog::FleetDatabaseDialog(QWidget* parent)
+    : QDialog(parent), url_(new QLineEdit), password_(new QLineEdit) {
+  setWindowTitle(tr("Open fleet database"));
+  url_->setPlaceholderText(tr("postgresql://USER@HOST:PORT/DBNAME or sqlite:PATH"));
+  url_->setMinimumWidth(420);
+  password_->setEchoMode(QLineEdit::Password);
+  password_->setPlaceholderText(tr("none"));
+  auto* form = new QFormLayout(this);
+  form->addRow(tr("Store URL:"), url_);
+  form->addRow(tr("Password:"), password_);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  form->addRow(buttons);
+}
+
+QString FleetDatabaseDialog::url() const {
+  const QString url = url_->text().trimmed();
+  if (password_->text().isEmpty() || url.startsWith(QLatin1String("sqlite:"))) return url;
+  QUrl u(url);
+  u.setPassword(password_->text());
+  return u.toString(QUrl::FullyEncoded);
+}
 
 FleetWindow::FleetWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -86,7 +114,11 @@ FleetWindow::FleetWindow(QWidget* parent)
   connect(persona_x_, &QComboBox::currentTextChanged, this, scatter);
   connect(persona_y_, &QComboBox::currentTextChanged, this, scatter);
 
-  QMenu* exports = menuBar()->addMenu(tr("&File"))->addMenu(tr("Export &figure"));
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open_database = file->addAction(tr("Open fleet &database…"), this, [this] { askForDatabase(); });
+  open_database->setObjectName(QStringLiteral("openFleetDatabase"));
+  open_database->setToolTip(tr("The vehicles of every profile of a fleet store, SQLite or PostgreSQL, read without writing to it"));
+  QMenu* exports = file->addMenu(tr("Export &figure"));
   for (const auto& [key, name] : {std::pair{QStringLiteral("quantiles"), tr("Quantiles")},
                                   std::pair{QStringLiteral("groups"), tr("Groups")},
                                   std::pair{QStringLiteral("personas"), tr("Personas")}}) {
@@ -138,7 +170,9 @@ QString FleetWindow::open(const QString& fleet_json) {
   if (!QFileInfo::exists(db)) db = QFileInfo(fleet_json).absoluteDir().filePath(QStringLiteral("fleet.sqlite"));
   if (!QFileInfo::exists(db)) return tr("%1: store: %2 does not exist").arg(fleet_json, store.mid(7));
   try {
-    const FleetStore s(QStringLiteral("sqlite:") + db);
+    // Read only: a run's groups are whole since its own run (docs/fleet.md), so nothing is
+    // split; a store that would need a split says so, naming the file.
+    const FleetStore s(QStringLiteral("sqlite:") + db, FleetStoreMode::ReadOnly);
     // The run's own profiles when fleet.json names them, else the whole store's.
     std::optional<std::vector<std::string>> only;
     if (fleet.value(QStringLiteral("scope")).toString() == QLatin1String("run")) {
@@ -154,6 +188,35 @@ QString FleetWindow::open(const QString& fleet_json) {
   fill();
   setTableFilter(filter_->text());
   return {};
+}
+
+QString FleetWindow::openDatabase(const QString& url) {
+  const QString shown = fleetUrlWithoutPassword(url);
+  QJsonObject fleet;
+  try {
+    const FleetStore s(url, FleetStoreMode::ReadOnly);
+    const std::vector<VehicleAggregate> vehicles = s.vehicles(std::nullopt);
+    fleet = fleetJson(vehicles, s.layout(), FleetSummaryOptions{});
+    vehicles_ = vehicleFeatures(vehicles);
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+  fleet.insert(QStringLiteral("scope"), QStringLiteral("store"));
+  fleet.insert(QStringLiteral("store"), shown);
+  fleet_ = fleet;
+  setWindowTitle(tr("Fleet: %1").arg(shown));
+  fill();
+  setTableFilter(filter_->text());
+  return {};
+}
+
+bool FleetWindow::askForDatabase() {
+  FleetDatabaseDialog dialog(this);
+  if (dialog.exec() != QDialog::Accepted) return false;
+  const QString error = openDatabase(dialog.url());
+  if (error.isEmpty()) return true;
+  QMessageBox::warning(this, tr("Cannot open the fleet store"), error);
+  return false;
 }
 
 void FleetWindow::fill() {

@@ -7,6 +7,7 @@
 
 #include "importers/fleet_summary.h"
 
+#include <QDialog>
 #include <QJsonObject>
 #include <QMainWindow>
 
@@ -17,6 +18,22 @@ class QLineEdit;
 class QTableWidget;
 
 namespace ridescope {
+
+// File → Open fleet database…: a store's URL in the syntax of `ridescope fleet --db`
+// (sqlite:PATH or postgresql://USER@HOST:PORT/DBNAME) and its password, not echoed.
+class FleetDatabaseDialog : public QDialog {
+  Q_OBJECT
+ public:
+  explicit FleetDatabaseDialog(QWidget* parent = nullptr);
+  QLineEdit* urlEdit() const { return url_; }
+  QLineEdit* passwordEdit() const { return password_; }
+  // The URL with the password, if one is typed, as the URL's.
+  QString url() const;
+
+ private:
+  QLineEdit* url_;
+  QLineEdit* password_;
+};
 
 class FeatureHistogramView;
 class GroupBoxView;
@@ -31,6 +48,13 @@ class FleetWindow : public QMainWindow {
   // path from the working folder, else fleet.sqlite beside the file). Returns an empty
   // string when shown, else a message naming the file.
   QString open(const QString& fleet_json);
+  // The vehicles of every profile of the store at `url` (as `ridescope fleet --db` takes
+  // it), opened read-only, with the fleet statistics computed here as `--all` would. Returns
+  // an empty string when shown, else a message naming the URL without its password.
+  QString openDatabase(const QString& url);
+  // File → Open fleet database…: asks for the URL and opens it, warning of an error. true:
+  // opened.
+  bool askForDatabase();
 
   QTableWidget* vehicleTable() const { return table_; }
   // Shows only the table's rows with a cell that contains `text` (case-insensitive); empty:

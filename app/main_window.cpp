@@ -240,6 +240,15 @@ void MainWindow::createActions() {
     }
     fleet->show();
   })->setToolTip(tr("The fleet window of a fleet.json written by ridescope fleet, with the vehicles of its store"));
+  file->addAction(tr("Open fleet &database…"), this, [this] {
+    auto* fleet = new FleetWindow(this);
+    fleet->setAttribute(Qt::WA_DeleteOnClose);
+    if (!fleet->askForDatabase()) {
+      delete fleet;
+      return;
+    }
+    fleet->show();
+  })->setToolTip(tr("The fleet window of every profile of a fleet store, SQLite or PostgreSQL (the URL of ridescope fleet --db)"));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

@@ -1077,6 +1077,29 @@ An die GPS-Spur angepasster Kreis: r = %1 m</translation>
     </message>
 </context>
 <context>
+    <name>ridescope::FleetDatabaseDialog</name>
+    <message>
+        <source>Open fleet database</source>
+        <translation>Flottendatenbank öffnen</translation>
+    </message>
+    <message>
+        <source>postgresql://USER@HOST:PORT/DBNAME or sqlite:PATH</source>
+        <translation>postgresql://BENUTZER@HOST:PORT/DATENBANK oder sqlite:PFAD</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keines</translation>
+    </message>
+    <message>
+        <source>Store URL:</source>
+        <translation>URL des Speichers:</translation>
+    </message>
+    <message>
+        <source>Password:</source>
+        <translation>Passwort:</translation>
+    </message>
+</context>
+<context>
     <name>ridescope::FleetWindow</name>
     <message>
         <source>Fleet</source>
@@ -1161,6 +1184,18 @@ An die GPS-Spur angepasster Kreis: r = %1 m</translation>
     <message>
         <source>%1: no such figure (quantiles, groups, personas)</source>
         <translation>%1: keine solche Abbildung (quantiles, groups, personas)</translation>
+    </message>
+    <message>
+        <source>Open fleet &amp;database…</source>
+        <translation>Flotten&amp;datenbank öffnen…</translation>
+    </message>
+    <message>
+        <source>The vehicles of every profile of a fleet store, SQLite or PostgreSQL, read without writing to it</source>
+        <translation>Die Fahrzeuge aller Profile eines Flottenspeichers, SQLite oder PostgreSQL, gelesen, ohne in ihn zu schreiben</translation>
+    </message>
+    <message>
+        <source>Cannot open the fleet store</source>
+        <translation>Der Flottenspeicher kann nicht geöffnet werden</translation>
     </message>
 </context>
 <context>
@@ -1951,6 +1986,14 @@ Kundennutzungsprofile von Zweirädern aus Fahrtaufzeichnungen.</translation>
     <message>
         <source>The fleet window of a fleet.json written by ridescope fleet, with the vehicles of its store</source>
         <translation>Das Flottenfenster einer von ridescope fleet geschriebenen fleet.json, mit den Fahrzeugen ihres Speichers</translation>
+    </message>
+    <message>
+        <source>Open fleet &amp;database…</source>
+        <translation>Flotten&amp;datenbank öffnen…</translation>
+    </message>
+    <message>
+        <source>The fleet window of every profile of a fleet store, SQLite or PostgreSQL (the URL of ridescope fleet --db)</source>
+        <translation>Das Flottenfenster aller Profile eines Flottenspeichers, SQLite oder PostgreSQL (die URL von ridescope fleet --db)</translation>
     </message>
 </context>
 <context>

@@ -1075,6 +1075,29 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
 </context>
 <context>
+    <name>ridescope::FleetDatabaseDialog</name>
+    <message>
+        <source>Open fleet database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>postgresql://USER@HOST:PORT/DBNAME or sqlite:PATH</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store URL:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Password:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>ridescope::FleetWindow</name>
     <message>
         <source>Fleet</source>
@@ -1158,6 +1181,18 @@ Circle fitted to the GPS track: r = %1 m</source>
     </message>
     <message>
         <source>Vehicle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open fleet &amp;database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The vehicles of every profile of a fleet store, SQLite or PostgreSQL, read without writing to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the fleet store</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1947,6 +1982,14 @@ Customer usage profiles of two-wheeled vehicles from ride logs.</source>
     </message>
     <message>
         <source>Export %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open fleet &amp;database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fleet window of every profile of a fleet store, SQLite or PostgreSQL (the URL of ridescope fleet --db)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
