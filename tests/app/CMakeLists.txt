@@ -52,3 +52,8 @@ target_compile_definitions(test_cli_fleet PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET
   RIDESCOPE_TEST_POSTGRES_DIR="${PROJECT_BINARY_DIR}/tests/importers/fleet-postgres")
 # The fleet window on a fleet.json and its SQLite store.
 ridescope_gtest(test_fleet_window GUI SOURCES test_fleet_window.cpp LIBS ridescope::app Qt6::Test)
+# File → Open fleet database… on the fleet_postgres fixture's server and on a read-only SQLite file.
+ridescope_gtest(test_fleet_window_stores GUI SOURCES test_fleet_window_stores.cpp LIBS ridescope::app Qt6::Sql Qt6::Test
+  PROPERTIES FIXTURES_REQUIRED fleet_postgres)
+target_compile_definitions(test_fleet_window_stores PRIVATE
+  RIDESCOPE_TEST_POSTGRES_DIR="${PROJECT_BINARY_DIR}/tests/importers/fleet-postgres")
