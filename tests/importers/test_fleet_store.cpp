@@ -9,6 +9,7 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -423,6 +424,51 @@ TEST(FleetStoreUrl, AnUnknownSchemeOrAnUnreachableServerIsAnErrorNamingTheUrl) {
   } catch (const FleetStoreError& e) {
     EXPECT_NE(std::string(e.what()).find("postgresql://nobody@127.0.0.1:1/none: cannot open"), std::string::npos) << e.what();
   }
+}
+
+TEST(FleetStoreUrl, APasswordIsNeverShown) {
+  EXPECT_EQ(fleetUrlWithoutPassword(QStringLiteral("postgresql://fleet:pa%40ss@db.example:5433/fleet")),
+            QStringLiteral("postgresql://fleet@db.example:5433/fleet"));
+  EXPECT_EQ(fleetUrlWithoutPassword(QStringLiteral("postgres://fleet:a@b@db/fleet")), QStringLiteral("postgres://fleet@db/fleet"));
+  EXPECT_EQ(fleetUrlWithoutPassword(QStringLiteral("postgresql://fleet@db:5432/fleet")), QStringLiteral("postgresql://fleet@db:5432/fleet"));
+  EXPECT_EQ(fleetUrlWithoutPassword(QStringLiteral("postgresql://db:5432/fleet")), QStringLiteral("postgresql://db:5432/fleet"));
+  EXPECT_EQ(fleetUrlWithoutPassword(QStringLiteral("sqlite:a:b@c.sqlite")), QStringLiteral("sqlite:a:b@c.sqlite"));
+  try {
+    FleetStore store(QStringLiteral("postgresql://nobody:hunter2@127.0.0.1:1/none"));
+    ADD_FAILURE();
+  } catch (const FleetStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("postgresql://nobody@127.0.0.1:1/none: cannot open"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("hunter2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FleetStoreReadOnly, ReadsTheStoreAndRefusesAnIngestNamingTheFile) {
+  QTemporaryDir dir;
+  const QString url = QStringLiteral("sqlite:") + dir.filePath(QStringLiteral("fleet.sqlite"));
+  {
+    FleetStore store(url);
+    ASSERT_TRUE(store.ingest(profile("1", 10'000'000, 600'000'000), "veh-a", {}));
+  }
+  FleetStore store(url, FleetStoreMode::ReadOnly);
+  EXPECT_TRUE(store.readOnly());
+  EXPECT_EQ(store.profileCount(), 1);
+  ASSERT_EQ(store.vehicles(std::nullopt).size(), 1u);
+  EXPECT_EQ(store.vehicles(std::nullopt)[0].distance_mm, 10'000'000);
+  try {
+    store.ingest(profile("2", 1'000'000, 60'000'000), "veh-a", {});
+    ADD_FAILURE();
+  } catch (const FleetStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(url.toStdString() + ": opened read-only, and adding profile"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(store.profileCount(), 1);
+  // A file that is not there is not made.
+  try {
+    FleetStore missing(QStringLiteral("sqlite:") + dir.filePath(QStringLiteral("none.sqlite")), FleetStoreMode::ReadOnly);
+    ADD_FAILURE();
+  } catch (const FleetStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("none.sqlite: no such file"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("none.sqlite"))));
 }
 
 TEST(FleetProfileJson, ReadsTheMergeableAggregatesOfAProfile) {
