@@ -8,6 +8,8 @@
 #include "importers/fleet_profile.h"
 #include "importers/fleet_store.h"
 
+#include "../support/postgres_test_database.h"
+
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -34,35 +36,7 @@ namespace {
 
 using namespace ridescope;
 
-// The URL of the fixture's server.
-QString postgresServer() {
-  QFile f(QStringLiteral(RIDESCOPE_TEST_POSTGRES_DIR "/url"));
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return QString::fromUtf8(f.readAll()).trimmed();
-}
-
-// A fresh, empty database on the fixture's server; its URL.
-QString freshPostgresDatabase() {
-  const QString server = postgresServer();
-  if (server.isEmpty()) return {};
-  const QString name = QStringLiteral("fleetgui_%1").arg(QUuid::createUuid().toString(QUuid::Id128));
-  {
-    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), QStringLiteral("fleet-window-test-admin"));
-    const QUrl u(server);
-    db.setHostName(u.host());
-    db.setPort(u.port());
-    db.setUserName(u.userName());
-    db.setDatabaseName(QStringLiteral("postgres"));
-    EXPECT_TRUE(db.open());
-    QSqlQuery q(db);
-    EXPECT_TRUE(q.exec(QStringLiteral("CREATE DATABASE ") + name));
-    db.close();
-  }
-  QSqlDatabase::removeDatabase(QStringLiteral("fleet-window-test-admin"));
-  QString url = server;
-  url.replace(QRegularExpression(QStringLiteral("/[^/]*$")), QStringLiteral("/") + name);
-  return url;
-}
+QString freshPostgresDatabase() { return test::freshPostgresDatabase(QStringLiteral("fleetgui_")); }
 
 // A profile of `km` km, numbered `n` (its input_sha256).
 FleetProfile profile(int n, double km) {

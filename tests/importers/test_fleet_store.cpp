@@ -5,6 +5,8 @@
 #include "importers/fleet_profile.h"
 #include "importers/fleet_store.h"
 
+#include "../support/postgres_test_database.h"
+
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -23,35 +25,7 @@ namespace {
 
 using namespace ridescope;
 
-// The URL of the fixture's server.
-QString postgresServer() {
-  QFile f(QStringLiteral(RIDESCOPE_TEST_POSTGRES_DIR "/url"));
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return QString::fromUtf8(f.readAll()).trimmed();
-}
-
-// A fresh, empty database on the fixture's server; its URL.
-QString freshPostgresDatabase() {
-  const QString server = postgresServer();
-  if (server.isEmpty()) return {};
-  const QString name = QStringLiteral("fleet_%1").arg(QUuid::createUuid().toString(QUuid::Id128));
-  {
-    QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), QStringLiteral("fleet-test-admin"));
-    const QUrl u(server);
-    db.setHostName(u.host());
-    db.setPort(u.port());
-    db.setUserName(u.userName());
-    db.setDatabaseName(QStringLiteral("postgres"));
-    EXPECT_TRUE(db.open());
-    QSqlQuery q(db);
-    EXPECT_TRUE(q.exec(QStringLiteral("CREATE DATABASE ") + name));
-    db.close();
-  }
-  QSqlDatabase::removeDatabase(QStringLiteral("fleet-test-admin"));
-  QString url = server;
-  url.replace(QRegularExpression(QStringLiteral("/[^/]*$")), QStringLiteral("/") + name);
-  return url;
-}
+QString freshPostgresDatabase() { return test::freshPostgresDatabase(QStringLiteral("fleet_")); }
 
 FleetProfile profile(const std::string& sha_digit, std::int64_t distance_mm, std::int64_t duration_us) {
   FleetProfile p;
