@@ -95,6 +95,7 @@ int convertCommand(const Context& ctx) {
         break;
       case Output::Rpc3:
         format = QStringLiteral("rpc3");
+        rpc.start_time_utc = loaded->ride.metadata.start_time_utc;  // the file's t = 0 is the table's first row
         writeRpc3File(out, table, rpc);
         for (const TableColumn& c : table.columns) names.append(QString::fromStdString(c.name));
         break;

@@ -100,8 +100,10 @@ int exportCommand(const Context& ctx) {
                           .arg(end - k));
     }
   }
+  // The ride's times: the writer puts the ride's start + t[first] in the file, whose t = 0 is t[first].
   ChannelTable table;
-  for (std::size_t k = first; k < last; ++k) table.t_s.push_back(t[k] - t[first]);
+  for (std::size_t k = first; k < last; ++k) table.t_s.push_back(t[k]);
+  rpc.start_time_utc = loaded->ride.metadata.start_time_utc;
   for (const EstimatedSeries* f : forces) {
     table.columns.push_back({f->name, f->unit, std::vector<double>(f->values.begin() + static_cast<std::ptrdiff_t>(first),
                                                                     f->values.begin() + static_cast<std::ptrdiff_t>(last)),
@@ -117,7 +119,7 @@ int exportCommand(const Context& ctx) {
 
   QJsonArray channels;
   for (const char* name : kForces) channels.append(QLatin1String(name));
-  const double duration = table.t_s.back();
+  const double duration = table.t_s.back() - table.t_s.front();
   const QJsonObject doc{{QStringLiteral("ride"), path},
                         {QStringLiteral("output"), out},
                         {QStringLiteral("channels"), channels},

@@ -1,19 +1,22 @@
 // `ridescope convert`, `ridescope export` and `roadclass` on OpenCRG files as a user runs
 // them (cli.md): a ride converted to RPC III and back keeps its values within the
 // SHORT_INTEGER step, channels and ranges are chosen, the exported wheel forces are the
-// forces `analyze` writes to series.csv, a CRG made from `roadgen` output classifies as
+// forces `analyze` writes to series.csv, the ride's start time goes into the RPC III
+// file, a CRG made from `roadgen` output classifies as
 // its CSV does, and the inputs they must refuse.
 
 #include "cli_test_support.h"
 
 #include <gtest/gtest.h>
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
+#include <QTimeZone>
 
 #include <cmath>
 #include <map>
@@ -112,6 +115,36 @@ TEST(CliConvert, ChannelsAndRangeChooseWhatIsWritten) {
   EXPECT_TRUE(m.read(19).startsWith("MATLAB 5.0 MAT-file"));
 }
 
+// The value of header record `keyword` of an RPC III file, read from its bytes ("" when absent).
+QByteArray rpcHeaderValue(const QString& path, const char* keyword) {
+  QFile f(path);
+  EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+  const QByteArray bytes = f.readAll();
+  for (qsizetype at = 0; at + 128 <= bytes.size(); at += 128) {
+    if (bytes.mid(at, 32) == QByteArray(keyword).leftJustified(32, '\0')) {
+      const QByteArray value = bytes.mid(at + 32, 96);
+      return value.left(value.indexOf('\0'));
+    }
+  }
+  return {};
+}
+
+TEST(CliConvert, TheRidesStartTimeGoesIntoTheRpcFileFromTheRangesStart) {
+  QTemporaryDir dir;
+  // The MDF4 header's start is 2024-05-17T08:30:15.25Z (tests/data/mdf4/make_mdf4.py);
+  // the range starts 0.1 s later, at the file's first point.
+  const QString rsp = dir.filePath(QStringLiteral("part.rsp"));
+  const ConvertRun r = runRidescope({QStringLiteral("convert"), QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/mdf4/sorted_le.mf4"),
+                                     QStringLiteral("--range"), QStringLiteral("0.1:"), QStringLiteral("--out"), rsp});
+  ASSERT_EQ(r.status, 0) << r.err.toStdString();
+  EXPECT_EQ(rpcHeaderValue(rsp, "RIDESCOPE_START_TIME"), QByteArray("2024-05-17T08:30:15.350Z"));
+  // A CSV log has no start time: no keyword.
+  const QString plain = dir.filePath(QStringLiteral("plain.rsp"));
+  ASSERT_EQ(runRidescope({QStringLiteral("convert"), shortRide(), QStringLiteral("--out"), plain}).status, 0);
+  EXPECT_EQ(rpcHeaderValue(plain, "RIDESCOPE_START_TIME"), QByteArray());
+  EXPECT_EQ(rpcHeaderValue(plain, "FILE_TYPE"), QByteArray("TIME_HISTORY"));
+}
+
 TEST(CliConvert, RefusesBadInputAndUsageAndWritesNothing) {
   QTemporaryDir dir;
   const QString out = dir.filePath(QStringLiteral("out.rsp"));
@@ -151,6 +184,24 @@ TEST(CliConvert, RefusesBadInputAndUsageAndWritesNothing) {
   const QStringList left = QDir(dir.path()).entryList(QDir::Files);
   EXPECT_EQ(left, (QStringList{QStringLiteral("cut.rsp"), QStringLiteral("gap.csv"), QStringLiteral("v.rsp")}))
       << left.join(QLatin1Char(' ')).toStdString();
+}
+
+TEST(CliExport, TheDriveFileStartsAtTheRidesStartPlusRideT0) {
+  QTemporaryDir dir;
+  const QString drv = dir.filePath(QStringLiteral("forces.drv"));
+  const ConvertRun e = runRidescope({QStringLiteral("export"), QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/same_ride/ride.blf"),
+                                     QStringLiteral("--dbc"), QStringLiteral(RIDESCOPE_TEST_DATA_DIR "/same_ride/bike.dbc"),
+                                     QStringLiteral("--rpc"), drv, QStringLiteral("--json")});
+  ASSERT_EQ(e.status, 0) << e.err.toStdString();
+  // tests/data/same_ride/make_same_ride.py: the log's first frame at T0_S = 1715934615 s
+  // (2024-05-17T08:30:15Z); the file's first point is ride_t0 later.
+  const double t0 = json(e)[QStringLiteral("ride_t0")].toDouble();
+  const QDateTime expected = QDateTime::fromMSecsSinceEpoch(1715934615000LL + std::llround(t0 * 1000.0), QTimeZone::utc());
+  const QDateTime written = QDateTime::fromString(QString::fromLatin1(rpcHeaderValue(drv, "RIDESCOPE_START_TIME")),
+                                                  Qt::ISODateWithMs);
+  ASSERT_TRUE(written.isValid());
+  EXPECT_EQ(written.toMSecsSinceEpoch(), expected.toMSecsSinceEpoch());
+  EXPECT_EQ(written.timeSpec(), Qt::UTC);
 }
 
 TEST(CliExport, WheelForcesAreThoseAnalyzeEstimates) {
