@@ -130,7 +130,7 @@ PreprocessedSample Preprocessor::push(const OnboardSample& s) {
   const bool step_rr = !first && (std::abs(s.Te_Nm - previous_.Te_Nm) > step_torque_Nm_ ||
                                   std::abs(s.p_rr_Pa - previous_.p_rr_Pa) > step_pressure_Pa_ || s.gear != previous_.gear);
   previous_ = s;
-  const bool omega_dot_known = count_ >= d_omega_ft_.points() - 1 + (filter_omega_ ? taps_ - 1 : 0);
+  const bool omega_dot_known = count_ >= d_omega_rr_.points() - 1 + (filter_omega_ ? taps_ - 1 : 0);
   const double omega_dot_ft = d_omega_ft_.push(filter_omega_ ? lp_omega_ft_.push(s.omega_ft_radps) : s.omega_ft_radps);
   const double omega_dot_rr = d_omega_rr_.push(filter_omega_ ? lp_omega_rr_.push(s.omega_rr_radps) : s.omega_rr_radps);
   in_[kOmegaDotFt] = omega_dot_ft;
