@@ -7,7 +7,8 @@ target_compile_definitions(test_cli PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:
 # convert, export and roadclass on OpenCRG (time-history and road-surface formats).
 ridescope_gtest(test_cli_convert SOURCES test_cli_convert.cpp LIBS Qt6::Core)
 add_dependencies(test_cli_convert ridescope)
-target_compile_definitions(test_cli_convert PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>")
+target_compile_definitions(test_cli_convert PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>"
+  RIDESCOPE_PYTHON3="$<$<BOOL:${RIDESCOPE_PYTHON3}>:${RIDESCOPE_PYTHON3}>")
 
 ridescope_gtest(test_main_window GUI SOURCES test_main_window.cpp test_load_views_window.cpp test_translations.cpp
   test_figure_export_window.cpp test_channel_map_window.cpp

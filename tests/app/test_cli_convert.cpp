@@ -7,6 +7,8 @@
 
 #include "cli_test_support.h"
 
+#include "../support/independent_rpc_reader.h"
+
 #include <gtest/gtest.h>
 
 #include <QDateTime>
@@ -246,6 +248,28 @@ TEST(CliExport, WheelForcesAreThoseAnalyzeEstimates) {
       for (std::size_t k = 0; k < got.size(); ++k) {
         const double tolerance = floats ? 1e-7 * std::abs(want[first + k]) + 1e-30 : p / 32752.0 / 2.0 * 1.000001;
         ASSERT_NEAR(got[k], want[first + k], tolerance) << k;
+      }
+    }
+    // A rig's reader is not ours: the drive file read by an independent one
+    // (tests/data/rpc/read_rpc.py) holds the same forces, the integers within half their
+    // channel's step.
+    if (const std::string why = ridescope::test::independentRpcReaderMissing(); !why.empty()) {
+      ADD_FAILURE() << why;
+      continue;
+    }
+    const ridescope::test::IndependentRpc rig = ridescope::test::readRpcIndependently(drv);
+    ASSERT_EQ(rig.channels.size(), 6u);
+    EXPECT_EQ(rig.header.at("DELTA_T"), "0.01");
+    for (const ridescope::test::IndependentRpcChannel& c : rig.channels) {
+      SCOPED_TRACE(c.desc);
+      EXPECT_EQ(c.units, "N");
+      const std::vector<double>& want = series[QString::fromStdString(c.desc)];
+      ASSERT_EQ(c.values.size(), t.size());
+      ASSERT_LE(first + c.values.size(), want.size());
+      const bool floats = std::string(type) == "float";
+      for (std::size_t k = 0; k < c.values.size(); ++k) {
+        const double tolerance = floats ? 1e-7 * std::abs(want[first + k]) + 1e-30 : c.scale / 2.0 * (1.0 + 1e-9);
+        ASSERT_NEAR(c.values[k], want[first + k], tolerance) << k;
       }
     }
   }

@@ -12,9 +12,7 @@ ridescope_gtest(test_engine_fleet SANITIZE SOURCES fleet/test_fleet_statistics.c
 # with numpy and scikit-learn; nothing of it is the engine's memory, so not again under the
 # sanitizers).
 if(NOT RIDESCOPE_SANITIZE)
-  find_program(RIDESCOPE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  find_program(RIDESCOPE_PYTHON3 python3)
-  ridescope_gtest(test_engine_reference_scripts SOURCES test_reference_scripts.cpp)
+    ridescope_gtest(test_engine_reference_scripts SOURCES test_reference_scripts.cpp)
   target_compile_definitions(test_engine_reference_scripts PRIVATE
     RIDESCOPE_PYTHON3="$<$<BOOL:${RIDESCOPE_PYTHON3}>:${RIDESCOPE_PYTHON3}>")
 endif()

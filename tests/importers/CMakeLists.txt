@@ -43,8 +43,6 @@ ridescope_gtest(test_can_logs SANITIZE SOURCES test_dbc_file.cpp test_can_logs.c
 # Time-history and road-surface formats (docs/formats.md): RPC III against the files
 # tests/data/rpc/make_reference_rpc.py writes, OpenCRG against tests/data/crg, the MATLAB
 # writer read back by libmatio and by SciPy (python3-scipy), and the channel table they share.
-find_program(RIDESCOPE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-find_program(RIDESCOPE_PYTHON3 python3)
 ridescope_gtest(test_time_history_files SANITIZE
   SOURCES test_rpc3_file.cpp test_opencrg_file.cpp test_mat_writer.cpp test_channel_table.cpp
   LIBS ridescope::importers PkgConfig::MATIO)

@@ -1,12 +1,17 @@
 // MTS RPC III time histories: the reference files of tests/data/rpc (written by
 // make_reference_rpc.py from the format description, not by this code) read back to the
 // script's formulas; the writer's files read back within the SHORT_INTEGER quantisation;
-// the first point's UTC time comes back through RIDESCOPE_START_TIME; and the files the
-// reader must refuse, with the keyword or byte offset named.
+// the same files read by an independent reader (tests/data/rpc/read_rpc.py) give every value
+// within half a SHORT_INTEGER scale step, and the float32 exactly; the first point's UTC
+// time comes back through RIDESCOPE_START_TIME; and the files the reader must refuse, with
+// the keyword or byte offset named.
 
 #include "importers/atomic_file.h"
 #include "importers/ride_loader.h"
 #include "importers/rpc3_file.h"
+
+#include "../support/file_bytes.h"
+#include "../support/independent_rpc_reader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -201,6 +206,58 @@ TEST(Rpc3RoundTrip, FloatingPointComesBackAsFloat32) {
   for (std::size_t c = 0; c < 3; ++c) {
     for (std::size_t k = 0; k < 777; ++k) {
       ASSERT_EQ(r.ride.channels()[c].values()[k], static_cast<double>(static_cast<float>(table.columns[c].values[k])));
+    }
+  }
+}
+
+TEST(Rpc3RoundTrip, AnIndependentReaderGetsEveryValueWithinTheInt16Scale) {
+  if (const std::string why = test::independentRpcReaderMissing(); !why.empty()) GTEST_SKIP() << why;
+  QTemporaryDir dir;
+  struct Layout {
+    std::size_t points;
+    int pts_per_frame, frames_per_group;
+    Rpc3DataType type;
+  };
+  for (const Layout& l : {Layout{5000, 256, 4, Rpc3DataType::ShortInteger}, Layout{777, 2048, 1, Rpc3DataType::ShortInteger},
+                          Layout{4096, 512, 2, Rpc3DataType::ShortInteger}, Layout{3001, 1024, 2, Rpc3DataType::FloatingPoint}}) {
+    const bool shorts = l.type == Rpc3DataType::ShortInteger;
+    SCOPED_TRACE(std::to_string(l.points) + " points, " + std::to_string(l.pts_per_frame) + " a frame, " +
+                 std::to_string(l.frames_per_group) + " frames a group, " + (shorts ? "short" : "float"));
+    const ChannelTable table = testTable(l.points);
+    Rpc3WriteOptions options;
+    options.data_type = l.type;
+    options.pts_per_frame = l.pts_per_frame;
+    options.frames_per_group = l.frames_per_group;
+    const QString path = dir.filePath(QStringLiteral("t.rsp"));
+    writeRpc3File(path, table, options);
+    const test::IndependentRpc r = test::readRpcIndependently(path);
+    EXPECT_EQ(r.header.at("DELTA_T"), "0.01");
+    ASSERT_EQ(r.channels.size(), table.columns.size());
+    const std::string bytes = test::fileBytes(path.toStdString());
+    const Rpc3ParseResult ours = parseRpc3(bytes, Rpc3ParseConfig{"t.rsp"});
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const TableColumn& in = table.columns[c];
+      const test::IndependentRpcChannel& out = r.channels[c];
+      SCOPED_TRACE(in.name);
+      EXPECT_EQ(out.desc, in.name);
+      EXPECT_EQ(out.units, in.unit);
+      ASSERT_EQ(out.values.size(), l.points);
+      double peak = 0.0;
+      for (double y : in.values) peak = std::max(peak, std::abs(y));
+      for (std::size_t k = 0; k < l.points; ++k) {
+        if (shorts) {
+          // value = integer · SCALE, the integer within the full scale, the value within half
+          // a step of what was written.
+          ASSERT_LE(std::abs(out.values[k] / out.scale), kRpc3IntFullScale + 1e-6) << k;
+          ASSERT_LE(std::abs(out.values[k] - in.values[k]), out.scale / 2.0 * (1.0 + 1e-9)) << k;
+        } else {
+          ASSERT_EQ(out.values[k], static_cast<double>(static_cast<float>(in.values[k]))) << k;
+        }
+        // What ridescope's reader gives, bit for bit.
+        ASSERT_EQ(ours.ride.channels()[c].values()[k], out.values[k]) << k;
+      }
+      // The step is no coarser than the full scale needs.
+      if (shorts && peak > 0.0) EXPECT_LE(out.scale, peak / kRpc3IntFullScale * (1.0 + 1e-12));
     }
   }
 }
