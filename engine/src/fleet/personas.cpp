@@ -118,28 +118,54 @@ Clustering kMeans(const Eigen::MatrixXd& x, int k, const KMeansOptions& options)
   return best;
 }
 
-double meanSilhouette(const Eigen::MatrixXd& x, const std::vector<int>& labels, int k) {
+std::vector<double> meanSilhouettes(const Eigen::MatrixXd& x, const std::vector<Labelling>& labellings) {
   const Eigen::Index n = x.rows();
-  if (k < 2 || k >= n) throw std::invalid_argument("silhouette: needs 2 ≤ k < " + std::to_string(n));
-  std::vector<int> sizes(static_cast<std::size_t>(k), 0);
-  for (int l : labels) ++sizes[static_cast<std::size_t>(l)];
-  double total = 0.0;
-  std::vector<double> sum_to(static_cast<std::size_t>(k));
+  const std::size_t m = labellings.size();
+  // Each labelling's cluster sizes, and where its clusters' sums start in one row of sums.
+  std::vector<std::vector<int>> sizes(m);
+  std::vector<std::size_t> first(m + 1, 0);
+  for (std::size_t l = 0; l < m; ++l) {
+    const int k = labellings[l].k;
+    if (k < 2 || k >= n) throw std::invalid_argument("silhouette: needs 2 ≤ k < " + std::to_string(n));
+    if (labellings[l].labels->size() != static_cast<std::size_t>(n)) {
+      throw std::invalid_argument("silhouette: " + std::to_string(labellings[l].labels->size()) + " labels for " +
+                                  std::to_string(n) + " rows");
+    }
+    sizes[l].assign(static_cast<std::size_t>(k), 0);
+    for (int c : *labellings[l].labels) ++sizes[l][static_cast<std::size_t>(c)];
+    first[l + 1] = first[l] + static_cast<std::size_t>(k);
+  }
+  // The rows contiguous, each distance computed once for every labelling.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = x;
+  std::vector<const int*> label(m);
+  for (std::size_t l = 0; l < m; ++l) label[l] = labellings[l].labels->data();
+  std::vector<double> total(m, 0.0);
+  std::vector<double> sum_to(first[m]);
   for (Eigen::Index i = 0; i < n; ++i) {
     std::fill(sum_to.begin(), sum_to.end(), 0.0);
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (j != i) sum_to[static_cast<std::size_t>(labels[static_cast<std::size_t>(j)])] += (x.row(i) - x.row(j)).norm();
+      if (j == i) continue;
+      const double d = (rows.row(i) - rows.row(j)).norm();
+      for (std::size_t l = 0; l < m; ++l) sum_to[first[l] + static_cast<std::size_t>(label[l][j])] += d;
     }
-    const auto own = static_cast<std::size_t>(labels[static_cast<std::size_t>(i)]);
-    if (sizes[own] <= 1) continue;  // s(i) = 0
-    const double a = sum_to[own] / (sizes[own] - 1);
-    double b = std::numeric_limits<double>::infinity();
-    for (std::size_t c = 0; c < sum_to.size(); ++c) {
-      if (c != own && sizes[c] > 0) b = std::min(b, sum_to[c] / sizes[c]);
+    for (std::size_t l = 0; l < m; ++l) {
+      const auto own = static_cast<std::size_t>(label[l][i]);
+      if (sizes[l][own] <= 1) continue;  // s(i) = 0
+      const double* sums = sum_to.data() + first[l];
+      const double a = sums[own] / (sizes[l][own] - 1);
+      double b = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < sizes[l].size(); ++c) {
+        if (c != own && sizes[l][c] > 0) b = std::min(b, sums[c] / sizes[l][c]);
+      }
+      total[l] += (b - a) / std::max(a, b);
     }
-    total += (b - a) / std::max(a, b);
   }
-  return total / static_cast<double>(n);
+  for (double& t : total) t /= static_cast<double>(n);
+  return total;
+}
+
+double meanSilhouette(const Eigen::MatrixXd& x, const std::vector<int>& labels, int k) {
+  return meanSilhouettes(x, {Labelling{&labels, k}}).front();
 }
 
 Personas findPersonas(const Eigen::MatrixXd& x, std::optional<int> k, const KMeansOptions& options, int k_min,
@@ -156,14 +182,16 @@ Personas findPersonas(const Eigen::MatrixXd& x, std::optional<int> k, const KMea
       throw std::invalid_argument("personas: " + std::to_string(x.rows()) + " vehicles are too few for " +
                                   std::to_string(k_min) + " clusters");
     }
+    std::vector<Clustering> candidates;
+    std::vector<Labelling> labellings;
+    for (int candidate = k_min; candidate <= last; ++candidate) candidates.push_back(kMeans(s.z, candidate, options));
+    for (const Clustering& c : candidates) labellings.push_back({&c.labels, c.k});
+    p.silhouette_by_k = meanSilhouettes(s.z, labellings);
     p.silhouette = -std::numeric_limits<double>::infinity();
-    for (int candidate = k_min; candidate <= last; ++candidate) {
-      Clustering c = kMeans(s.z, candidate, options);
-      const double score = meanSilhouette(s.z, c.labels, candidate);
-      p.silhouette_by_k.push_back(score);
-      if (score > p.silhouette) {
-        p.silhouette = score;
-        p.clustering = std::move(c);
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      if (p.silhouette_by_k[c] > p.silhouette) {
+        p.silhouette = p.silhouette_by_k[c];
+        p.clustering = std::move(candidates[c]);
       }
     }
   }

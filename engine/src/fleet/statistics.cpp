@@ -163,6 +163,60 @@ std::vector<double> binwiseQuantile(const std::vector<std::vector<double>>& rows
   return out;
 }
 
+std::vector<double> sparseBinwiseQuantile(std::span<const BinValue> nonzero, std::size_t bins, std::size_t rows, double p) {
+  std::vector<double> out(rows == 0 ? 0 : bins, 0.0);
+  if (rows == 0) return out;
+  const QuantilePosition at = positionOf(rows, p);
+  const std::size_t upper = std::min(at.k + 1, rows - 1);
+  // The values grouped by bin (a counting sort), each bin's in a range of `values`.
+  std::vector<std::size_t> start(bins + 1, 0);
+  for (const BinValue& v : nonzero) {
+    if (v.bin >= bins) {
+      throw std::invalid_argument("sparse binwise quantile: bin " + std::to_string(v.bin) + " of " + std::to_string(bins));
+    }
+    if (!(v.value >= 0.0)) {
+      throw std::invalid_argument("sparse binwise quantile: value " + std::to_string(v.value) + " below 0 in bin " +
+                                  std::to_string(v.bin));
+    }
+    ++start[v.bin + 1];
+  }
+  for (std::size_t b = 0; b < bins; ++b) {
+    if (start[b + 1] > rows) {
+      throw std::invalid_argument("sparse binwise quantile: " + std::to_string(start[b + 1]) + " values in bin " +
+                                  std::to_string(b) + " of " + std::to_string(rows) + " vehicles");
+    }
+    start[b + 1] += start[b];
+  }
+  std::vector<double> values(nonzero.size());
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (const BinValue& v : nonzero) values[next[v.bin]++] = v.value;
+  }
+  for (std::size_t b = 0; b < bins; ++b) {
+    const auto first = values.begin() + static_cast<std::ptrdiff_t>(start[b]);
+    const auto count = start[b + 1] - start[b];
+    const std::size_t zeros = rows - count;
+    // The bin's order statistic k: 0 below `zeros`, else its values' (k − zeros)-th.
+    auto orderStatistic = [&](std::size_t k) {
+      if (k < zeros) return 0.0;
+      const auto nth = first + static_cast<std::ptrdiff_t>(k - zeros);
+      std::nth_element(first, nth, first + static_cast<std::ptrdiff_t>(count));
+      return *nth;
+    };
+    if (upper < zeros) continue;  // both order statistics 0
+    const double lower_value = orderStatistic(at.k);
+    // After nth_element at k − zeros, the next order statistic is the least of those above.
+    double upper_value = lower_value;
+    if (upper != at.k) {
+      upper_value = at.k < zeros ? *std::min_element(first, first + static_cast<std::ptrdiff_t>(count))
+                                 : *std::min_element(first + static_cast<std::ptrdiff_t>(at.k - zeros + 1),
+                                                     first + static_cast<std::ptrdiff_t>(count));
+    }
+    out[b] = upper == at.k ? lower_value : interpolate(lower_value, upper_value, at.frac);
+  }
+  return out;
+}
+
 std::vector<double> binwiseSum(const std::vector<std::vector<double>>& rows) {
   if (rows.empty()) return {};
   requireRectangular(rows, "binwise sum");

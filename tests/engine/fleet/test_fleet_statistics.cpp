@@ -145,6 +145,47 @@ TEST(FleetDistribution, MedianVehicleAndRainflowTargetAreNumpysQuantilesAlongThe
   }
 }
 
+TEST(FleetDistribution, SparseRainflowTargetInClosedForm) {
+  // Four vehicles; bin 0 has one value, 8 (sorted: 0 0 0 8), bin 1 none, bin 2 all four.
+  const std::vector<BinValue> nonzero = {{0, 8.0}, {2, 4.0}, {2, 1.0}, {2, 3.0}, {2, 2.0}};
+  // p = 0.99: h = 2.97, bin 0 = 0 + 0.97 · 8; bin 2 = 3 + 0.97 · 1.
+  const std::vector<double> q99 = sparseBinwiseQuantile(nonzero, 3, 4, 0.99);
+  ASSERT_EQ(q99.size(), 3U);
+  EXPECT_DOUBLE_EQ(q99[0], 0.97 * 8.0);
+  EXPECT_EQ(q99[1], 0.0);
+  EXPECT_DOUBLE_EQ(q99[2], 3.97);
+  // p = 0.5: h = 1.5, between two zeros in bin 0; 2.5 in bin 2. p = 1: the largest.
+  EXPECT_EQ(sparseBinwiseQuantile(nonzero, 3, 4, 0.5), (std::vector<double>{0.0, 0.0, 2.5}));
+  EXPECT_EQ(sparseBinwiseQuantile(nonzero, 3, 4, 1.0), (std::vector<double>{8.0, 0.0, 4.0}));
+  EXPECT_THROW(sparseBinwiseQuantile(std::vector<BinValue>{{3, 1.0}}, 3, 4, 0.5), std::invalid_argument);
+  EXPECT_THROW(sparseBinwiseQuantile(std::vector<BinValue>{{0, -1.0}}, 3, 4, 0.5), std::invalid_argument);
+  EXPECT_THROW(sparseBinwiseQuantile(std::vector<BinValue>(5, BinValue{1, 1.0}), 3, 4, 0.5), std::invalid_argument);
+}
+
+TEST(FleetDistribution, SparseRainflowTargetEqualsTheDenseOneBitForBit) {
+  // Matrices of 7 × 7 cells over 1 to 60 vehicles, each cell filled with a probability from
+  // nearly never to always, at quantiles on and between the order statistics.
+  std::mt19937_64 rng(5);
+  for (const std::size_t vehicles : {1U, 2U, 3U, 17U, 60U}) {
+    for (const double fill : {0.02, 0.3, 1.0}) {
+      std::vector<std::vector<double>> dense(vehicles, std::vector<double>(49, 0.0));
+      std::vector<BinValue> nonzero;
+      for (std::size_t v = 0; v < vehicles; ++v) {
+        for (std::size_t b = 0; b < 49; ++b) {
+          if (static_cast<double>(rng() % 1000) >= fill * 1000.0) continue;
+          dense[v][b] = static_cast<double>(1 + rng() % 50) * 0.37;
+          nonzero.push_back({b, dense[v][b]});
+        }
+      }
+      std::shuffle(nonzero.begin(), nonzero.end(), rng);
+      for (const double p : {0.0, 0.01, 0.25, 0.5, 0.9, 0.95, 0.99, 1.0}) {
+        SCOPED_TRACE(std::to_string(vehicles) + " vehicles, fill " + std::to_string(fill) + ", p " + std::to_string(p));
+        EXPECT_EQ(sparseBinwiseQuantile(nonzero, 49, vehicles, p), binwiseQuantile(dense, p));
+      }
+    }
+  }
+}
+
 TEST(FleetDistribution, ExtrapolatesLinearlyToTheMileageTargetAndSums) {
   const std::vector<double> seconds = {100.0, 250.0, 50.0};
   const std::vector<double> at_target = scaledToTarget(seconds, 2500.0, 10000.0);

@@ -42,6 +42,14 @@ Clustering kMeans(const Eigen::MatrixXd& x, int k, const KMeansOptions& options)
 // one. Needs 2 ≤ k < rows. O(rows² · columns).
 double meanSilhouette(const Eigen::MatrixXd& x, const std::vector<int>& labels, int k);
 
+// The same of several labellings of the same rows at once, each pair's distance computed
+// once for all of them (the silhouette's choice of k compares k_min … k_max so).
+struct Labelling {
+  const std::vector<int>* labels = nullptr;
+  int k = 0;
+};
+std::vector<double> meanSilhouettes(const Eigen::MatrixXd& x, const std::vector<Labelling>& labellings);
+
 struct Personas {
   Clustering clustering;
   double silhouette = 0.0;

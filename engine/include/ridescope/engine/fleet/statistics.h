@@ -73,6 +73,20 @@ std::vector<double> scaledToTarget(std::span<const double> per_bin, double dista
 // section 5.2. Rows of unequal length throw std::invalid_argument.
 std::vector<double> binwiseQuantile(const std::vector<std::vector<double>>& rows, double p);
 
+// The value of one vehicle in one bin, for distributions that are mostly zero (a rainflow
+// matrix of 100 × 100 cells, of which a ride fills some hundreds).
+struct BinValue {
+  std::size_t bin = 0;
+  double value = 0.0;
+};
+
+// binwiseQuantile of `rows` vehicles over `bins` bins whose values are 0 except those of
+// `nonzero` (at most one a vehicle and bin, every value ≥ 0): the same numbers, in time and
+// memory of the order of `nonzero`, not of rows × bins. The zeros are the lowest order
+// statistics of a bin, so only its values above them are ordered. A bin out of range, a
+// negative value or more values in a bin than vehicles throw std::invalid_argument.
+std::vector<double> sparseBinwiseQuantile(std::span<const BinValue> nonzero, std::size_t bins, std::size_t rows, double p);
+
 // Per bin, the sum over the vehicles: Figure 5.5's summed distribution.
 std::vector<double> binwiseSum(const std::vector<std::vector<double>>& rows);
 
