@@ -44,14 +44,18 @@ add_library(ridescope_importers
   file_hash.cpp
   fleet_profile.cpp
   fleet_store.cpp
+  fleet_store_groups.cpp
   fleet_summary.cpp
   workspace_file.cpp
 )
 add_library(ridescope::importers ALIAS ridescope_importers)
 target_include_directories(ridescope_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ridescope_importers PUBLIC ridescope::engine Qt6::Core)
-# The fleet store (fleet_store.cpp): SQLite and PostgreSQL through Qt SQL's drivers.
-target_link_libraries(ridescope_importers PRIVATE Qt6::Sql)
+# The fleet store (fleet_store.cpp): SQLite and PostgreSQL through Qt SQL's drivers, and
+# SQLite's own API on the connection Qt's driver opened for the statements of many rows
+# (the library the driver itself uses).
+find_package(SQLite3 REQUIRED)
+target_link_libraries(ridescope_importers PRIVATE Qt6::Sql SQLite::SQLite3)
 # GeographicLib 2.1 ships a find module, no imported target.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)

@@ -1,16 +1,21 @@
 #include "importers/fleet_store.h"
 
+#include "importers/fleet_store_groups.h"
+
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
 #include <QSqlDatabase>
+#include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStringList>
 #include <QUrl>
 #include <QVariant>
+
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <atomic>
@@ -57,8 +62,8 @@ const Table kSchema[] = {
     {"CREATE TABLE IF NOT EXISTS group_rainflow (vehicle_key BIGINT NOT NULL, component VARCHAR(64) NOT NULL, "
      "cell INTEGER NOT NULL, group_id BIGINT NOT NULL, half_cycles BIGINT NOT NULL, "
      "PRIMARY KEY (vehicle_key, component, cell, group_id))", true},
-    // Each profile's own histograms and matrices as text (encodeAggregates), read only to
-    // split a group.
+    // The own histograms and matrices of each profile of a group of several, as text
+    // (encodeAggregates), read only to split the group.
     {"CREATE TABLE IF NOT EXISTS profile_aggregates (profile_id BIGINT PRIMARY KEY, aggregates TEXT NOT NULL)", false},
 };
 
@@ -71,165 +76,10 @@ std::optional<std::int64_t> optionalInt(const QVariant& v) {
   return v.toLongLong();
 }
 
-QString edgesText(const std::vector<double>& edges) {
-  QJsonArray a;
-  for (double e : edges) a.append(e);
-  return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
-}
-
-std::vector<double> edgesOf(const QString& text) {
-  std::vector<double> out;
-  for (const QJsonValue& v : QJsonDocument::fromJson(text.toUtf8()).array()) out.push_back(v.toDouble());
-  return out;
-}
-
-// A class, variable or component name goes into SQL text: letters, digits and '_' only.
-bool plainName(const std::string& name) {
-  return !name.empty() && name.size() <= 64 &&
-         std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
-
-// The histograms and matrices of one group, summed (whole numbers: exact in any order).
-struct GroupSums {
-  std::int64_t group_id = 0;
-  QString vehicle;
-  std::int64_t vehicle_key = 0;
-  int profiles = 0;
-  std::map<std::string, std::int64_t> classes;
-  std::map<std::string, std::vector<std::int64_t>> levels;    // per bin
-  std::map<std::string, std::vector<std::int64_t>> rainflow;  // bins × bins, row-major
-
-  // Empty again, keeping the buffers for the next group.
-  void clear() {
-    profiles = 0;
-    classes.clear();
-    for (auto& [name, bins] : levels) std::fill(bins.begin(), bins.end(), 0);
-    for (auto& [name, m] : rainflow) std::fill(m.begin(), m.end(), 0);
-  }
-
-  void add(const FleetProfile& p, const FleetLayout& layout) {
-    ++profiles;
-    for (const auto& [name, mm] : p.class_distance_mm) classes[name] += mm;
-    for (const auto& [name, l] : p.time_at_level) {
-      auto& bins = levels[name];
-      if (bins.size() < l.seconds_us.size()) bins.resize(l.seconds_us.size(), 0);
-      for (std::size_t b = 0; b < l.seconds_us.size(); ++b) bins[b] += l.seconds_us[b];
-    }
-    for (const auto& [name, rf] : p.rainflow) {
-      const auto n = static_cast<std::size_t>(layout.rainflow.at(name).bins);
-      auto& m = rainflow[name];
-      m.resize(n * n, 0);
-      for (const FleetProfile::Rainflow::Cell& c : rf.cells) {
-        if (c.from >= 0 && c.to >= 0 && static_cast<std::size_t>(c.from) < n && static_cast<std::size_t>(c.to) < n) {
-          m[static_cast<std::size_t>(c.from) * n + static_cast<std::size_t>(c.to)] += c.half_cycles;
-        }
-      }
-    }
-  }
-};
-
-void appendNumber(std::string& out, std::int64_t v) {
-  char buffer[24];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-  out.append(buffer, end);
-}
-
-// A profile's histograms and matrices as text, one line each: "c CLASS MM", "l VARIABLE
-// BIN:US …" and "r COMPONENT FROM:TO:HALF_CYCLES …" (non-zero bins and cells; names are
-// plain, so a space ends them).
-std::string encodeAggregates(const FleetProfile& p) {
-  std::string out;
-  for (const auto& [name, mm] : p.class_distance_mm) {
-    out += "c " + name + ' ';
-    appendNumber(out, mm);
-    out += '\n';
-  }
-  for (const auto& [name, l] : p.time_at_level) {
-    out += "l " + name;
-    for (std::size_t b = 0; b < l.seconds_us.size(); ++b) {
-      if (l.seconds_us[b] == 0) continue;
-      out += ' ';
-      appendNumber(out, static_cast<std::int64_t>(b));
-      out += ':';
-      appendNumber(out, l.seconds_us[b]);
-    }
-    out += '\n';
-  }
-  for (const auto& [name, rf] : p.rainflow) {
-    out += "r " + name;
-    for (const FleetProfile::Rainflow::Cell& c : rf.cells) {
-      out += ' ';
-      appendNumber(out, c.from);
-      out += ':';
-      appendNumber(out, c.to);
-      out += ':';
-      appendNumber(out, c.half_cycles);
-    }
-    out += '\n';
-  }
-  return out;
-}
-
-// encodeAggregates read back into a profile's classes, levels and cells (the level's bins
-// as many as the store's edges give). false: not such text.
-bool decodeAggregates(const std::string& text, const FleetLayout& layout, FleetProfile& p) {
-  std::size_t pos = 0;
-  auto number = [&](std::int64_t& v) {
-    const auto r = std::from_chars(text.data() + pos, text.data() + text.size(), v);
-    if (r.ec != std::errc()) return false;
-    pos = static_cast<std::size_t>(r.ptr - text.data());
-    return true;
-  };
-  auto expect = [&](char c) {
-    if (pos >= text.size() || text[pos] != c) return false;
-    ++pos;
-    return true;
-  };
-  while (pos < text.size()) {
-    const char kind = text[pos++];
-    if (!expect(' ')) return false;
-    const std::size_t end = text.find_first_of(" \n", pos);
-    if (end == std::string::npos) return false;
-    const std::string name = text.substr(pos, end - pos);
-    pos = end;
-    if (kind == 'c') {
-      std::int64_t mm = 0;
-      if (!expect(' ') || !number(mm)) return false;
-      p.class_distance_mm[name] = mm;
-    } else if (kind == 'l') {
-      const auto edges = layout.level_edges.find(name);
-      if (edges == layout.level_edges.end() || edges->second.empty()) return false;
-      FleetProfile::Levels& l = p.time_at_level[name];
-      l.edges = edges->second;
-      l.seconds_us.assign(edges->second.size() - 1, 0);
-      while (pos < text.size() && text[pos] == ' ') {
-        ++pos;
-        std::int64_t bin = 0, us = 0;
-        if (!number(bin) || !expect(':') || !number(us) || bin < 0 || static_cast<std::size_t>(bin) >= l.seconds_us.size()) return false;
-        l.seconds_us[static_cast<std::size_t>(bin)] = us;
-      }
-    } else if (kind == 'r') {
-      const auto bins = layout.rainflow.find(name);
-      if (bins == layout.rainflow.end()) return false;
-      FleetProfile::Rainflow& rf = p.rainflow[name];
-      rf.bins = bins->second.bins;
-      rf.lower_N = bins->second.lower_N;
-      rf.upper_N = bins->second.upper_N;
-      while (pos < text.size() && text[pos] == ' ') {
-        ++pos;
-        std::int64_t from = 0, to = 0, n = 0;
-        if (!number(from) || !expect(':') || !number(to) || !expect(':') || !number(n)) return false;
-        rf.cells.push_back({static_cast<int>(from), static_cast<int>(to), n});
-      }
-    } else {
-      return false;
-    }
-    if (!expect('\n')) return false;
-  }
-  return true;
-}
-
 }  // namespace
+
+using fleet_store_detail::edgesOf;
+using fleet_store_detail::GroupSums;
 
 struct FleetStore::Impl {
   QString url;
@@ -246,10 +96,43 @@ struct FleetStore::Impl {
   // profile comes, and at the commit.
   GroupSums pending;
   bool pending_open = false;
-  // The statements every ingest runs, prepared once; those of Rows by their row count, row
-  // and head.
+  // The statements every ingest runs, prepared once; those of insertRows by table and row
+  // count.
   std::map<QString, QSqlQuery> prepared;
-  std::map<std::tuple<int, QString, QString>, std::unique_ptr<QSqlQuery>> rows_statements;
+  std::map<std::pair<std::string, int>, QSqlQuery> rows_statements;
+  // SQLite: the driver's own connection, through which the statements of many rows (the
+  // groups' rows in, the rainflow cells out) run the same SQL without Qt's cost a value
+  // (a bound value costs Qt a string and a hash lookup; a row read, a list of variants).
+  sqlite3* raw = nullptr;
+  struct RawStatement {
+    sqlite3_stmt* statement = nullptr;
+    explicit RawStatement(sqlite3_stmt* s) : statement(s) {}
+    RawStatement(const RawStatement&) = delete;
+    RawStatement& operator=(const RawStatement&) = delete;
+    ~RawStatement() { sqlite3_finalize(statement); }
+  };
+  std::map<std::pair<std::string, int>, std::unique_ptr<RawStatement>> raw_rows_statements;
+
+  // Every prepared statement finalised: before a rollback reloads, and before closing.
+  void clearStatements() {
+    prepared.clear();
+    rows_statements.clear();
+    raw_rows_statements.clear();
+  }
+
+  [[noreturn]] void failRaw(const QString& what) const {
+    throw FleetStoreError(QStringLiteral("%1: %2: %3").arg(url, what, QString::fromUtf8(sqlite3_errmsg(raw))).toStdString());
+  }
+
+  sqlite3_stmt* prepareRaw(const QString& sql) const {
+    sqlite3_stmt* statement = nullptr;
+    const QByteArray text = sql.toUtf8();
+    if (sqlite3_prepare_v2(raw, text.constData(), static_cast<int>(text.size()), &statement, nullptr) != SQLITE_OK) {
+      sqlite3_finalize(statement);
+      failRaw(sql.left(60));
+    }
+    return statement;
+  }
 
   QSqlDatabase db() const { return QSqlDatabase::database(connection, false); }
 
@@ -300,8 +183,7 @@ struct FleetStore::Impl {
   void rollbackTransaction() {
     pending.clear();
     pending_open = false;
-    prepared.clear();
-    rows_statements.clear();
+    clearStatements();
     vehicle_keys.clear();
     db().rollback();
     in_transaction = false;
@@ -333,63 +215,89 @@ struct FleetStore::Impl {
     }
   }
 
-  // Rows of one table as multi-row INSERTs of whole numbers and plain names written out
-  // (fewer than Qt's binding costs a value), kRows rows a statement: `head` up to the first
-  // row, `tail` after the last.
-  class Rows {
-   public:
-    Rows(Impl& store, std::string head, const char* tail) : store_(store), head_(std::move(head)), tail_(tail) {}
-    // The statement, to append one row "(…)" to.
-    std::string& next() {
-      if (rows_ == kRows) finish();
-      if (rows_ == 0) {
-        sql_ = head_;
-      } else {
-        sql_ += ',';
+  // The statement that inserts `rows` rows of (number, number) into `table` with the
+  // group's vehicle, name and group bound first: "INSERT INTO TABLE SELECT ?, ?, column1, ?,
+  // column2 FROM (VALUES (?, ?), …) AS v" (CAST: PostgreSQL types an unknown parameter as
+  // text). Prepared once a table and row count; parsing the rows each time cost more than
+  // binding them.
+  static QString rowsSql(const char* table, int rows) {
+    QString sql = QStringLiteral("INSERT INTO %1 SELECT CAST(? AS BIGINT), ?, column1, CAST(? AS BIGINT), column2 FROM (VALUES ")
+                      .arg(QLatin1String(table));
+    for (int r = 0; r < rows; ++r) {
+      if (r > 0) sql += QLatin1Char(',');
+      sql += QLatin1String("(CAST(? AS BIGINT),CAST(? AS BIGINT))");
+    }
+    sql += QLatin1String(") AS v");
+    return sql;
+  }
+  QSqlQuery& rowsStatement(const char* table, int rows) {
+    const auto key = std::make_pair(std::string(table), rows);
+    auto it = rows_statements.find(key);
+    if (it != rows_statements.end()) return it->second;
+    return rows_statements.emplace(key, prepare(rowsSql(table, rows))).first->second;
+  }
+  sqlite3_stmt* rawRowsStatement(const char* table, int rows) {
+    const auto key = std::make_pair(std::string(table), rows);
+    auto it = raw_rows_statements.find(key);
+    if (it != raw_rows_statements.end()) return it->second->statement;
+    return raw_rows_statements.emplace(key, std::make_unique<RawStatement>(prepareRaw(rowsSql(table, rows)))).first->second->statement;
+  }
+
+  // The (bin, value) rows of one name of a group into `table`, in statements of the row
+  // counts of kRowCounts (largest first), so that at most a few are prepared a table.
+  void insertRows(const char* table, const GroupSums& g, const std::string& name,
+                  const std::vector<std::pair<std::int64_t, std::int64_t>>& rows) {
+    static constexpr int kRowCounts[] = {1000, 256, 64, 16, 4, 1};
+    const QVariant vehicle(static_cast<qlonglong>(g.vehicle_key));
+    const QVariant named(QString::fromStdString(name));
+    const QVariant group(static_cast<qlonglong>(g.group_id));
+    std::size_t at = 0;
+    for (const int count : kRowCounts) {
+      while (raw && rows.size() - at >= static_cast<std::size_t>(count)) {
+        sqlite3_stmt* q = rawRowsStatement(table, count);
+        int p = 1;
+        sqlite3_bind_int64(q, p++, g.vehicle_key);
+        sqlite3_bind_text(q, p++, name.data(), static_cast<int>(name.size()), SQLITE_STATIC);
+        sqlite3_bind_int64(q, p++, g.group_id);
+        for (int r = 0; r < count; ++r, ++at) {
+          sqlite3_bind_int64(q, p++, rows[at].first);
+          sqlite3_bind_int64(q, p++, rows[at].second);
+        }
+        const int done = sqlite3_step(q);
+        sqlite3_reset(q);
+        if (done != SQLITE_DONE) failRaw(QStringLiteral("adding a group of vehicle ") + g.vehicle);
       }
-      ++rows_;
-      return sql_;
+      while (!raw && rows.size() - at >= static_cast<std::size_t>(count)) {
+        QSqlQuery& q = rowsStatement(table, count);
+        int p = 0;
+        q.bindValue(p++, vehicle);
+        q.bindValue(p++, named);
+        q.bindValue(p++, group);
+        for (int r = 0; r < count; ++r, ++at) {
+          q.bindValue(p++, static_cast<qlonglong>(rows[at].first));
+          q.bindValue(p++, static_cast<qlonglong>(rows[at].second));
+        }
+        exec(q, QStringLiteral("adding a group of vehicle ") + g.vehicle);
+      }
     }
-    void finish() {
-      if (rows_ == 0) return;
-      sql_ += tail_;
-      store_.run(QString::fromLatin1(sql_.data(), static_cast<qsizetype>(sql_.size())));
-      rows_ = 0;
-    }
+  }
 
-   private:
-    static constexpr int kRows = 1000;
-    Impl& store_;
-    std::string head_;
-    const char* tail_;
-    std::string sql_;
-    int rows_ = 0;
-  };
-
-  void writeGroup(const GroupSums& g) {
+  void writeGroup(GroupSums& g) {
+    g.merge();
     QSqlQuery& q = preparedOnce(QStringLiteral("INSERT INTO profile_groups (group_id, vehicle_key) VALUES (?, ?)"));
     q.bindValue(0, static_cast<qlonglong>(g.group_id));
     q.bindValue(1, static_cast<qlonglong>(g.vehicle_key));
     exec(q, QStringLiteral("adding a group of vehicle ") + g.vehicle);
-    // The rows' vehicle, name and group stated once a statement: "SELECT VEHICLE, 'NAME',
-    // column1, GROUP, column2 FROM (VALUES (BIN, VALUE), …) AS v".
-    auto head = [&g](const char* table, const std::string& name) {
-      std::string sql = "INSERT INTO ";
-      sql += table;
-      sql += " SELECT ";
-      appendNumber(sql, g.vehicle_key);
-      sql += ",'" + name + "',column1,";
-      appendNumber(sql, g.group_id);
-      sql += ",column2 FROM (VALUES ";
-      return sql;
-    };
-    auto row = [](std::string& sql, std::int64_t a, std::int64_t b) {
-      sql += '(';
-      appendNumber(sql, a);
-      sql += ',';
-      appendNumber(sql, b);
-      sql += ')';
-    };
+    // A group of one profile is whole in every run and never split: its own rows are the
+    // profile's aggregates.
+    if (g.aggregates.size() > 1) {
+      for (const auto& [profile_id, text] : g.aggregates) {
+        QSqlQuery& a = preparedOnce(QStringLiteral("INSERT INTO profile_aggregates (profile_id, aggregates) VALUES (?, ?)"));
+        a.bindValue(0, static_cast<qlonglong>(profile_id));
+        a.bindValue(1, QString::fromStdString(text));
+        exec(a, QStringLiteral("adding a group of vehicle ") + g.vehicle);
+      }
+    }
     for (const auto& [name, mm] : g.classes) {
       QSqlQuery& c = preparedOnce(QStringLiteral("INSERT INTO group_classes (vehicle_key, road_class, group_id, distance_mm) VALUES (?, ?, ?, ?)"));
       c.bindValue(0, static_cast<qlonglong>(g.vehicle_key));
@@ -398,19 +306,18 @@ struct FleetStore::Impl {
       c.bindValue(3, static_cast<qlonglong>(mm));
       exec(c, QStringLiteral("adding a group of vehicle ") + g.vehicle);
     }
+    std::vector<std::pair<std::int64_t, std::int64_t>> rows;
     for (const auto& [name, bins] : g.levels) {
-      Rows levels(*this, head("group_levels (vehicle_key, variable, bin, group_id, seconds_us)", name), ") AS v");
+      rows.clear();
       for (std::size_t b = 0; b < bins.size(); ++b) {
-        if (bins[b] != 0) row(levels.next(), static_cast<std::int64_t>(b), bins[b]);
+        if (bins[b] != 0) rows.emplace_back(static_cast<std::int64_t>(b), bins[b]);
       }
-      levels.finish();
+      insertRows("group_levels (vehicle_key, variable, bin, group_id, seconds_us)", g, name, rows);
     }
-    for (const auto& [name, m] : g.rainflow) {
-      Rows cells(*this, head("group_rainflow (vehicle_key, component, cell, group_id, half_cycles)", name), ") AS v");
-      for (std::size_t c = 0; c < m.size(); ++c) {
-        if (m[c] != 0) row(cells.next(), static_cast<std::int64_t>(c), m[c]);
-      }
-      cells.finish();
+    for (const auto& [name, m] : g.rainflow) {  // merged: one row a cell
+      rows.clear();
+      for (const RainflowCellSum& c : m) rows.emplace_back(c.cell, c.half_cycles);
+      insertRows("group_rainflow (vehicle_key, component, cell, group_id, half_cycles)", g, name, rows);
     }
   }
 
@@ -481,7 +388,7 @@ struct FleetStore::Impl {
     q.finish();
     for (const Member& m : members) {
       FleetProfile p;
-      if (!decodeAggregates(m.aggregates, layout, p)) {
+      if (!fleet_store_detail::decodeAggregates(m.aggregates, layout, p)) {
         throw FleetStoreError(QStringLiteral("%1: profile_aggregates of profile %2: not the store's histograms and matrices")
                                   .arg(url)
                                   .arg(m.profile_id)
@@ -561,6 +468,9 @@ FleetStore::FleetStore(const QString& url, FleetStoreMode mode) : url_(url), imp
   }
   try {
     if (impl_->sqlite) {
+      const QVariant handle = db.driver()->handle();
+      if (handle.isValid() && qstrcmp(handle.typeName(), "sqlite3*") == 0) impl_->raw = *static_cast<sqlite3* const*>(handle.constData());
+      if (!impl_->raw) throw FleetStoreError(impl_->url.toStdString() + ": the SQLite driver gives no connection handle");
       // A larger page cache and sorting in memory for the run's one big transaction;
       // journal and synchronous stay SQLite's safe defaults: a crash loses the run in
       // progress, never the store.
@@ -598,9 +508,10 @@ FleetStore::FleetStore(const QString& url, FleetStoreMode mode) : url_(url), imp
     }
     impl_->run(QStringLiteral("CREATE TEMPORARY TABLE IF NOT EXISTS run_inputs (input_sha256 VARCHAR(64) PRIMARY KEY)"));
     impl_->run(QStringLiteral("CREATE TEMPORARY TABLE IF NOT EXISTS run_groups (group_id BIGINT PRIMARY KEY)"));
+    impl_->run(QStringLiteral("CREATE TEMPORARY TABLE IF NOT EXISTS run_merged (vehicle_key BIGINT PRIMARY KEY)"));
     impl_->load();
   } catch (...) {
-    impl_->prepared.clear();
+    impl_->clearStatements();
     db.close();
     db = QSqlDatabase();
     QSqlDatabase::removeDatabase(impl_->connection);
@@ -609,8 +520,7 @@ FleetStore::FleetStore(const QString& url, FleetStoreMode mode) : url_(url), imp
 }
 
 FleetStore::~FleetStore() {
-  impl_->prepared.clear();
-  impl_->rows_statements.clear();
+  impl_->clearStatements();
   {
     QSqlDatabase db = impl_->db();
     if (db.isOpen()) db.close();
@@ -628,51 +538,7 @@ void FleetStore::rollback() { impl_->rollbackTransaction(); }
 
 bool FleetStore::ingest(const FleetProfile& profile, const std::string& vehicle_id,
                         const std::map<std::string, std::string>& fields) {
-  auto refuseName = [](const char* key, const std::string& name) {
-    if (!plainName(name)) throw FleetProfileRefused(std::string(key) + " '" + name + "': a name of letters, digits and '_' is needed");
-  };
-  for (const auto& [name, mm] : profile.class_distance_mm) refuseName("roughness.distance_m", name);
-  for (const auto& [name, l] : profile.time_at_level) refuseName("time_at_level", name);
-  for (const auto& [name, rf] : profile.rainflow) refuseName("loads.rainflow", name);
-  // The histograms and matrices must add up with the store's: the same edges and bins.
-  FleetLayout fixed = impl_->layout;
-  std::vector<std::pair<QString, QString>> new_meta;
-  for (const auto& [name, levels] : profile.time_at_level) {
-    const auto known = fixed.level_edges.find(name);
-    if (levels.edges.size() != levels.seconds_us.size() + 1) {
-      throw FleetProfileRefused("time_at_level." + name + ": " + std::to_string(levels.seconds_us.size()) + " bins for " +
-                                std::to_string(levels.edges.size()) + " edges");
-    }
-    if (known == fixed.level_edges.end()) {
-      fixed.level_edges[name] = levels.edges;
-      new_meta.emplace_back(QStringLiteral("levels.") + QString::fromStdString(name), edgesText(levels.edges));
-    } else if (known->second != levels.edges) {
-      throw FleetProfileRefused("time_at_level." + name + ": the edges differ from the store's " +
-                                edgesText(known->second).toStdString());
-    }
-  }
-  for (const auto& [name, rf] : profile.rainflow) {
-    const auto known = fixed.rainflow.find(name);
-    if (known == fixed.rainflow.end()) {
-      fixed.rainflow[name] = {rf.bins, rf.lower_N, rf.upper_N};
-      const QJsonObject o{{QStringLiteral("bins"), rf.bins}, {QStringLiteral("lower_N"), rf.lower_N},
-                          {QStringLiteral("upper_N"), rf.upper_N}};
-      new_meta.emplace_back(QStringLiteral("rainflow.") + QString::fromStdString(name),
-                            QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)));
-    } else if (known->second.bins != rf.bins || known->second.lower_N != rf.lower_N ||
-               known->second.upper_N != rf.upper_N) {
-      throw FleetProfileRefused("loads.rainflow." + name + ": the bins differ from the store's (" +
-                                std::to_string(known->second.bins) + " bins from " +
-                                std::to_string(known->second.lower_N) + " to " +
-                                std::to_string(known->second.upper_N) + " N)");
-    }
-    for (const FleetProfile::Rainflow::Cell& c : rf.cells) {
-      if (c.from < 0 || c.to < 0 || c.from >= rf.bins || c.to >= rf.bins) {
-        throw FleetProfileRefused("loads.rainflow." + name + ": the cell " + std::to_string(c.from) + ", " + std::to_string(c.to) +
-                                  " lies outside its " + std::to_string(rf.bins) + " bins");
-      }
-    }
-  }
+  fleet_store_detail::LayoutCheck fixed = fleet_store_detail::checkAgainstLayout(profile, impl_->layout);
   // A vehicle has one value of each grouping field.
   const QString vehicle = QString::fromStdString(vehicle_id);
   QSqlQuery& field_query = impl_->preparedOnce(QStringLiteral("SELECT value FROM vehicle_fields WHERE vehicle_id = ? AND field = ?"));
@@ -739,19 +605,14 @@ bool FleetStore::ingest(const FleetProfile& profile, const std::string& vehicle_
       f.bindValue(2, QString::fromStdString(value));
       impl_->exec(f, QStringLiteral("adding the fields of vehicle ") + vehicle);
     }
-    for (const auto& [key, value] : new_meta) {
+    for (const auto& [key, value] : fixed.new_meta) {
       QSqlQuery& m = impl_->preparedOnce(QStringLiteral("INSERT INTO fleet_meta (key, value) VALUES (?, ?)"));
       m.bindValue(0, key);
       m.bindValue(1, value);
       impl_->exec(m, QStringLiteral("adding the layout ") + key);
     }
-    {
-      QSqlQuery& a = impl_->preparedOnce(QStringLiteral("INSERT INTO profile_aggregates (profile_id, aggregates) VALUES (?, ?)"));
-      a.bindValue(0, static_cast<qlonglong>(profile_id));
-      a.bindValue(1, QString::fromStdString(encodeAggregates(profile)));
-      impl_->exec(a, QStringLiteral("adding profile ") + sha);
-    }
-    impl_->layout = std::move(fixed);
+    impl_->pending.aggregates.emplace_back(profile_id, fleet_store_detail::encodeAggregates(profile));
+    impl_->layout = std::move(fixed.layout);
     impl_->pending.add(profile, impl_->layout);
     ++impl_->next_profile_id;
     if (own) impl_->commitTransaction();
@@ -855,31 +716,65 @@ std::vector<VehicleAggregate> FleetStore::vehicles(const std::optional<std::vect
     const int bin = q.value(2).toInt();
     if (bin >= 0 && static_cast<std::size_t>(bin) < bins.size()) bins[static_cast<std::size_t>(bin)] = q.value(3).toLongLong();
   }
-  q = impl_->run(QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, CAST(SUM(c.half_cycles) AS BIGINT) "
-                                "FROM group_rainflow c%1 GROUP BY c.vehicle_key, c.component, c.cell")
-                     .arg(of_run));
   {
+    // The vehicles of several groups (in the run) have their cells summed by GROUP BY; the
+    // cells of a vehicle of one group are its sums already and are read as they are (a
+    // fleet of single-ride vehicles has millions, and summing single rows costs SQLite
+    // four times reading them).
+    const QString in_run = only ? QStringLiteral(" AND c.group_id IN (SELECT group_id FROM run_groups)") : QString();
+    impl_->run(QStringLiteral("DELETE FROM run_merged"));
+    impl_->run(QStringLiteral("INSERT INTO run_merged (vehicle_key) SELECT g.vehicle_key FROM profile_groups g%1 "
+                              "GROUP BY g.vehicle_key HAVING COUNT(*) > 1")
+                   .arg(only ? QStringLiteral(" WHERE g.group_id IN (SELECT group_id FROM run_groups)") : QString()));
+    const QString sqls[] = {
+        QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, CAST(SUM(c.half_cycles) AS BIGINT) FROM group_rainflow c "
+                       "WHERE c.vehicle_key IN (SELECT vehicle_key FROM run_merged)%1 GROUP BY c.vehicle_key, c.component, c.cell")
+            .arg(in_run),
+        QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, c.half_cycles FROM group_rainflow c "
+                       "WHERE c.vehicle_key NOT IN (SELECT vehicle_key FROM run_merged)%1")
+            .arg(in_run)};
+    // The rows of one vehicle and component come together from SQLite, in any order from
+    // PostgreSQL's hash aggregate: each matrix is sorted once read.
     std::int64_t last_key = -1;
-    QString last_component;
-    std::vector<std::int64_t>* m = nullptr;
-    std::size_t n = 0;
-    while (q.next()) {
-      const std::int64_t key = q.value(0).toLongLong();
-      const QString component = q.value(1).toString();
+    std::string last_component;
+    std::vector<RainflowCellSum>* m = nullptr;
+    std::int64_t cells = 0;
+    auto add = [&](std::int64_t key, std::string_view component, std::int64_t cell, std::int64_t half_cycles) {
       if (key != last_key || component != last_component) {
         last_key = key;
         last_component = component;
         VehicleAggregate* a = keyed(key);
-        const auto layout = impl_->layout.rainflow.find(component.toStdString());
+        const auto layout = impl_->layout.rainflow.find(last_component);
         m = nullptr;
-        if (!a || layout == impl_->layout.rainflow.end()) continue;
-        n = static_cast<std::size_t>(layout->second.bins);
+        if (!a || layout == impl_->layout.rainflow.end()) return;
+        cells = static_cast<std::int64_t>(layout->second.bins) * layout->second.bins;
         m = &a->half_cycles[layout->first];
-        m->resize(n * n, 0);
       }
-      if (!m) continue;
-      const auto cell = static_cast<std::size_t>(q.value(2).toLongLong());
-      if (cell < n * n) (*m)[cell] = q.value(3).toLongLong();
+      if (m && cell >= 0 && cell < cells && half_cycles != 0) m->push_back({static_cast<std::int32_t>(cell), half_cycles});
+    };
+    for (const QString& sql : sqls) {
+      last_key = -1;
+      if (impl_->raw) {
+        const Impl::RawStatement statement(impl_->prepareRaw(sql));
+        int step = SQLITE_ROW;
+        while ((step = sqlite3_step(statement.statement)) == SQLITE_ROW) {
+          const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(statement.statement, 1));
+          add(sqlite3_column_int64(statement.statement, 0),
+              std::string_view(text ? text : "", static_cast<std::size_t>(sqlite3_column_bytes(statement.statement, 1))),
+              sqlite3_column_int64(statement.statement, 2), sqlite3_column_int64(statement.statement, 3));
+        }
+        if (step != SQLITE_DONE) impl_->failRaw(QStringLiteral("reading the rainflow matrices"));
+      } else {
+        q = impl_->run(sql);
+        while (q.next()) {
+          add(q.value(0).toLongLong(), q.value(1).toString().toStdString(), q.value(2).toLongLong(), q.value(3).toLongLong());
+        }
+      }
+    }
+  }
+  for (auto& [id, a] : by_id) {
+    for (auto& [name, matrix] : a.half_cycles) {
+      std::sort(matrix.begin(), matrix.end(), [](const RainflowCellSum& x, const RainflowCellSum& y) { return x.cell < y.cell; });
     }
   }
   std::vector<VehicleAggregate> out;

@@ -32,6 +32,13 @@ class FleetProfileRefused : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One cell of a rainflow matrix summed over profiles: cell = from_bin × bins + to_bin.
+struct RainflowCellSum {
+  std::int32_t cell = 0;
+  std::int64_t half_cycles = 0;
+  bool operator==(const RainflowCellSum&) const = default;
+};
+
 // One vehicle's profiles merged by the database: sums, counts, summed histograms and
 // rainflow matrices, in the store's fixed point.
 struct VehicleAggregate {
@@ -50,7 +57,9 @@ struct VehicleAggregate {
   std::int64_t impacts_distance_mm = 0;
   std::map<std::string, std::int64_t> class_distance_mm;
   std::map<std::string, std::vector<std::int64_t>> seconds_us_at_level;  // by variable, per bin
-  std::map<std::string, std::vector<std::int64_t>> half_cycles;          // by component, bins × bins, row-major
+  // By component, the non-zero cells in ascending order (a ride fills some hundreds of a
+  // matrix's 10 000, so a fleet of single-ride vehicles is held in megabytes, not gigabytes).
+  std::map<std::string, std::vector<RainflowCellSum>> half_cycles;
 };
 
 // What the store's histograms and matrices look like (the first profile fixed them).

@@ -5,6 +5,7 @@
 #include <QJsonArray>
 
 #include <cmath>
+#include <future>
 #include <set>
 
 namespace ridescope {
@@ -106,44 +107,30 @@ QJsonObject distributionsJson(const std::vector<VehicleAggregate>& vehicles, con
 }
 
 // Section 5.2: per component, the given quantile over the vehicles of the cycles per cell at
-// the mileage target.
+// the mileage target. A vehicle's matrix is its non-zero cells; the others count as zeros.
 QJsonObject rainflowTargetsJson(const std::vector<VehicleAggregate>& vehicles, const FleetLayout& layout,
                                 const FleetSummaryOptions& options) {
   QJsonObject out;
   for (const auto& [name, bins] : layout.rainflow) {
     const auto cells = static_cast<std::size_t>(bins.bins * bins.bins);
-    // The cells some vehicle has cycles in: every other cell's quantile is 0, as that of
-    // zeros scaled is, so only these are taken over the vehicles.
-    std::vector<char> used(cells, 0);
-    for (const VehicleAggregate& v : vehicles) {
-      const auto it = v.half_cycles.find(name);
-      if (v.distance_mm <= 0 || it == v.half_cycles.end()) continue;
-      for (std::size_t c = 0; c < cells && c < it->second.size(); ++c) {
-        if (it->second[c] != 0) used[c] = 1;
-      }
-    }
-    std::vector<std::size_t> columns;
-    for (std::size_t c = 0; c < cells; ++c) {
-      if (used[c]) columns.push_back(c);
-    }
-    std::vector<std::vector<double>> rows;
+    std::vector<fleet::BinValue> nonzero;
+    std::vector<double> cycles;
+    std::size_t rows = 0;
     for (const VehicleAggregate& v : vehicles) {
       if (v.distance_mm <= 0) continue;
-      std::vector<double> cycles(columns.size(), 0.0);
+      ++rows;
       const auto it = v.half_cycles.find(name);
-      if (it != v.half_cycles.end()) {
-        for (std::size_t c = 0; c < columns.size(); ++c) {
-          if (columns[c] < it->second.size()) cycles[c] = static_cast<double>(it->second[columns[c]]) / kStoreHalfCyclesPerCycle;
-        }
+      if (it == v.half_cycles.end()) continue;
+      cycles.clear();
+      for (const RainflowCellSum& c : it->second) cycles.push_back(static_cast<double>(c.half_cycles) / kStoreHalfCyclesPerCycle);
+      const std::vector<double> at_target = fleet::scaledToTarget(cycles, static_cast<double>(v.distance_mm) / 1e6, options.target_km);
+      for (std::size_t c = 0; c < at_target.size(); ++c) {
+        const auto cell = static_cast<std::size_t>(it->second[c].cell);
+        if (cell < cells) nonzero.push_back({cell, at_target[c]});
       }
-      rows.push_back(fleet::scaledToTarget(cycles, static_cast<double>(v.distance_mm) / 1e6, options.target_km));
     }
-    if (rows.empty()) continue;
-    std::vector<double> target(cells, 0.0);
-    if (!columns.empty()) {
-      const std::vector<double> quantiles = fleet::binwiseQuantile(rows, options.rainflow_quantile);
-      for (std::size_t c = 0; c < columns.size(); ++c) target[columns[c]] = quantiles[c];
-    }
+    if (rows == 0) continue;
+    const std::vector<double> target = fleet::sparseBinwiseQuantile(nonzero, cells, rows, options.rainflow_quantile);
     QJsonArray matrix;
     for (int i = 0; i < bins.bins; ++i) {
       QJsonArray row;
@@ -254,6 +241,10 @@ std::vector<VehicleFeatures> vehicleFeatures(const std::vector<VehicleAggregate>
 QJsonObject fleetJson(const std::vector<VehicleAggregate>& vehicles, const FleetLayout& layout,
                       const FleetSummaryOptions& options) {
   const std::vector<VehicleFeatures> features = vehicleFeatures(vehicles);
+  // The bootstrap of the features and the personas' k-means and silhouettes are the two
+  // large parts of a large fleet: each on a core of its own (each deterministic for its seed).
+  auto summaries = std::async(std::launch::async, [&] { return featuresJson(features, options.bootstrap); });
+  auto personas = std::async(std::launch::async, [&] { return personasJson(features, options); });
   std::int64_t profiles = 0;
   for (const VehicleAggregate& v : vehicles) profiles += v.profiles;
   QJsonObject out{
@@ -265,13 +256,13 @@ QJsonObject fleetJson(const std::vector<VehicleAggregate>& vehicles, const Fleet
                                                 {QStringLiteral("seed"), static_cast<qint64>(options.bootstrap.seed)},
                                                 {QStringLiteral("method"), QStringLiteral("percentile")}}},
       {QStringLiteral("target_km"), options.target_km},
-      {QStringLiteral("features"), featuresJson(features, options.bootstrap)},
       {QStringLiteral("groups"), groupsJson(features)},
       {QStringLiteral("distributions"), distributionsJson(vehicles, layout, options.target_km)},
       {QStringLiteral("rainflow_targets"), rainflowTargetsJson(vehicles, layout, options)},
   };
-  const QJsonObject personas = personasJson(features, options);
-  if (!personas.isEmpty()) out.insert(QStringLiteral("personas"), personas);
+  out.insert(QStringLiteral("features"), summaries.get());
+  const QJsonObject found = personas.get();
+  if (!found.isEmpty()) out.insert(QStringLiteral("personas"), found);
   return out;
 }
 

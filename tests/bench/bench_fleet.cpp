@@ -1,9 +1,10 @@
 // The fleet store (issue target: 10 000 profiles ingested and summarised in at most 10 s
 // with SQLite): profiles of the size a 25-minute ride's has (about 800 non-zero rainflow
-// cells over the four components, 52 time-at-level bins, 9 road classes), 10 to a vehicle,
-// ingested into an SQLite file in one transaction, merged by the store's GROUP BY and
-// summarised into fleet.json with 2000 bootstrap resamples — the whole store's, and the
-// run's own profiles as the command selects them by default.
+// cells over the four components, 52 time-at-level bins, 9 road classes), 10 to a vehicle
+// or each a vehicle of its own (the command's case without --meta), ingested into an SQLite
+// file in one transaction, merged by the store's GROUP BY and summarised into fleet.json
+// with 2000 bootstrap resamples — the whole store's, and the run's own profiles as the
+// command selects them by default.
 
 #include "importers/fleet_store.h"
 #include "importers/fleet_summary.h"
@@ -56,10 +57,11 @@ FleetProfile syntheticProfile(int i, std::mt19937_64& rng) {
   return p;
 }
 
-// `run`: the run's own profiles selected, as ridescope fleet does by default; else the
-// whole store, as with --all.
+// state.range(0) profiles, state.range(1) to a vehicle. `run`: the run's own profiles
+// selected, as ridescope fleet does by default; else the whole store, as with --all.
 void ingestAndSummarise(benchmark::State& state, bool run) {
   const int profiles = static_cast<int>(state.range(0));
+  const int per_vehicle = static_cast<int>(state.range(1));
   std::mt19937_64 rng(1);
   std::vector<FleetProfile> all;
   for (int i = 0; i < profiles; ++i) all.push_back(syntheticProfile(i, rng));
@@ -68,7 +70,8 @@ void ingestAndSummarise(benchmark::State& state, bool run) {
     FleetStore store(QStringLiteral("sqlite:") + dir.filePath(QStringLiteral("fleet.sqlite")));
     store.begin();
     for (int i = 0; i < profiles; ++i) {
-      store.ingest(all[static_cast<std::size_t>(i)], "veh-" + std::to_string(i / 10), {{"region", (i / 10) % 3 ? "EU" : "US"}});
+      const int vehicle = i / per_vehicle;
+      store.ingest(all[static_cast<std::size_t>(i)], "veh-" + std::to_string(vehicle), {{"region", vehicle % 3 ? "EU" : "US"}});
     }
     store.commit();
     std::optional<std::vector<std::string>> only;
@@ -83,10 +86,21 @@ void ingestAndSummarise(benchmark::State& state, bool run) {
 }
 
 void BM_FleetIngestAndSummarise(benchmark::State& state) { ingestAndSummarise(state, false); }
-BENCHMARK(BM_FleetIngestAndSummarise)->Arg(1000)->Arg(10000)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FleetIngestAndSummarise)
+    ->Args({1000, 10})
+    ->Args({10000, 10})
+    ->Args({10000, 1})
+    ->ArgNames({"profiles", "per_vehicle"})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 void BM_FleetIngestAndSummariseTheRun(benchmark::State& state) { ingestAndSummarise(state, true); }
-BENCHMARK(BM_FleetIngestAndSummariseTheRun)->Arg(10000)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FleetIngestAndSummariseTheRun)
+    ->Args({10000, 10})
+    ->Args({10000, 1})
+    ->ArgNames({"profiles", "per_vehicle"})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 

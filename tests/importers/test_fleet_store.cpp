@@ -105,11 +105,8 @@ TEST_P(FleetStoreTest, MergesAVehiclesProfilesInTheDatabase) {
   EXPECT_EQ(a.impacts_distance_mm, 10'000'000);
   EXPECT_EQ(a.class_distance_mm, (std::map<std::string, std::int64_t>{{"A", 6'000'000}, {"B", 33'000'000}, {"unknown", 1'000'000}}));
   EXPECT_EQ(a.seconds_us_at_level.at("v_mps"), (std::vector<std::int64_t>{100'000'000, 1'200'000'000, 500'000'000}));
-  std::vector<std::int64_t> expected(16, 0);
-  expected[0 * 4 + 1] = 10;
-  expected[2 * 4 + 3] = 1;
-  expected[1 * 4 + 1] = 2;
-  EXPECT_EQ(a.half_cycles.at("FYZ_rr"), expected);
+  // The non-zero cells (from × 4 + to) in ascending order.
+  EXPECT_EQ(a.half_cycles.at("FYZ_rr"), (std::vector<RainflowCellSum>{{0 * 4 + 1, 10}, {1 * 4 + 1, 2}, {2 * 4 + 3, 1}}));
   EXPECT_EQ(a.fields, (std::map<std::string, std::string>{{"region", "EU"}}));
   const VehicleAggregate& b = v[1];
   EXPECT_EQ(b.vehicle_id, "B-2");
@@ -192,11 +189,7 @@ TEST_P(FleetStoreTest, ARunOfSomeOfTheProfilesIngestedTogetherGetsExactlyThose) 
     ASSERT_TRUE(store.ingest(q1, "B", {}));
     store.commit();
   }
-  auto cells = [](std::initializer_list<std::pair<int, std::int64_t>> nonzero) {
-    std::vector<std::int64_t> m(16, 0);
-    for (const auto& [cell, n] : nonzero) m[static_cast<std::size_t>(cell)] = n;
-    return m;
-  };
+  auto cells = [](std::initializer_list<RainflowCellSum> nonzero) { return std::vector<RainflowCellSum>(nonzero); };
   FleetStore store(url_);
   for (int pass = 0; pass < 2; ++pass) {  // the second reads the store as the first left it
     const auto only2 = store.vehicles(std::vector<std::string>{p2.input_sha256});
@@ -263,7 +256,7 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
   FleetStore postgres(pg);
   std::mt19937_64 rng(5);
   std::vector<std::string> run;
-  std::map<std::string, std::vector<std::int64_t>> run_cells;  // by vehicle, summed here
+  std::map<std::string, std::map<std::int32_t, std::int64_t>> run_cells;  // by vehicle and cell, summed here
   std::map<std::string, std::int64_t> run_distance;
   std::string vehicle = "veh-0";
   for (int i = 0; i < 60; ++i) {
@@ -292,8 +285,7 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
     if (i % 2 == 0) {
       run.push_back(p.input_sha256);
       auto& m = run_cells[vehicle];
-      m.resize(16, 0);
-      for (const auto& c : rf.cells) m[static_cast<std::size_t>(c.from * 4 + c.to)] += c.half_cycles;
+      for (const auto& c : rf.cells) m[c.from * 4 + c.to] += c.half_cycles;
       run_distance[vehicle] += p.distance_mm;
     }
     if (i == 29 || i == 59) {
@@ -308,7 +300,9 @@ TEST(FleetStoreDatabases, SqliteAndPostgresqlGiveIdenticalAggregates) {
     if (only) {
       ASSERT_EQ(a.size(), run_cells.size());
       for (const VehicleAggregate& v : a) {
-        EXPECT_EQ(v.half_cycles.at("FYZ_rr"), run_cells.at(v.vehicle_id)) << v.vehicle_id;
+        std::vector<RainflowCellSum> expected;
+        for (const auto& [cell, n] : run_cells.at(v.vehicle_id)) expected.push_back({cell, n});
+        EXPECT_EQ(v.half_cycles.at("FYZ_rr"), expected) << v.vehicle_id;
         EXPECT_EQ(v.distance_mm, run_distance.at(v.vehicle_id)) << v.vehicle_id;
       }
     }
