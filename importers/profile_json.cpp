@@ -1,7 +1,8 @@
 #include "importers/profile_json.h"
 
+#include "importers/json_object.h"
+
 #include <QJsonArray>
-#include <QJsonDocument>
 
 #include <cmath>
 #include <numbers>
@@ -151,7 +152,7 @@ QJsonObject profileToJson(const AnalysisResult& result, const ProfileContext& co
 }
 
 QByteArray profileJsonBytes(const AnalysisResult& result, const ProfileContext& context) {
-  return QJsonDocument(profileToJson(result, context)).toJson(QJsonDocument::Indented);
+  return readableJson(profileToJson(result, context));
 }
 
 }  // namespace ridescope
