@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace ridescope::fleet {
 namespace {
@@ -139,26 +141,40 @@ std::vector<double> meanSilhouettes(const Eigen::MatrixXd& x, const std::vector<
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = x;
   std::vector<const int*> label(m);
   for (std::size_t l = 0; l < m; ++l) label[l] = labellings[l].labels->data();
-  std::vector<double> total(m, 0.0);
-  std::vector<double> sum_to(first[m]);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::fill(sum_to.begin(), sum_to.end(), 0.0);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double d = (rows.row(i) - rows.row(j)).norm();
-      for (std::size_t l = 0; l < m; ++l) sum_to[first[l] + static_cast<std::size_t>(label[l][j])] += d;
-    }
-    for (std::size_t l = 0; l < m; ++l) {
-      const auto own = static_cast<std::size_t>(label[l][i]);
-      if (sizes[l][own] <= 1) continue;  // s(i) = 0
-      const double* sums = sum_to.data() + first[l];
-      const double a = sums[own] / (sizes[l][own] - 1);
-      double b = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < sizes[l].size(); ++c) {
-        if (c != own && sizes[l][c] > 0) b = std::min(b, sums[c] / sizes[l][c]);
+  // s(i) of every row and labelling, the rows shared out over the cores; summed in row
+  // order after, so that the means do not depend on the number of cores.
+  std::vector<double> s(static_cast<std::size_t>(n) * m, 0.0);
+  auto rowsFrom = [&](Eigen::Index begin, Eigen::Index end) {
+    std::vector<double> sum_to(first[m]);
+    for (Eigen::Index i = begin; i < end; ++i) {
+      std::fill(sum_to.begin(), sum_to.end(), 0.0);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const double d = (rows.row(i) - rows.row(j)).norm();
+        for (std::size_t l = 0; l < m; ++l) sum_to[first[l] + static_cast<std::size_t>(label[l][j])] += d;
       }
-      total[l] += (b - a) / std::max(a, b);
+      for (std::size_t l = 0; l < m; ++l) {
+        const auto own = static_cast<std::size_t>(label[l][i]);
+        if (sizes[l][own] <= 1) continue;  // s(i) = 0
+        const double* sums = sum_to.data() + first[l];
+        const double a = sums[own] / (sizes[l][own] - 1);
+        double b = std::numeric_limits<double>::infinity();
+        for (std::size_t c = 0; c < sizes[l].size(); ++c) {
+          if (c != own && sizes[l][c] > 0) b = std::min(b, sums[c] / sizes[l][c]);
+        }
+        s[static_cast<std::size_t>(i) * m + l] = (b - a) / std::max(a, b);
+      }
     }
+  };
+  const Eigen::Index workers =
+      std::min<Eigen::Index>(n, std::clamp<unsigned>(std::thread::hardware_concurrency(), 1U, 64U));
+  std::vector<std::thread> pool;
+  for (Eigen::Index w = 1; w < workers; ++w) pool.emplace_back(rowsFrom, n * w / workers, n * (w + 1) / workers);
+  rowsFrom(0, n / workers);
+  for (std::thread& t : pool) t.join();
+  std::vector<double> total(m, 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (std::size_t l = 0; l < m; ++l) total[l] += s[static_cast<std::size_t>(i) * m + l];
   }
   for (double& t : total) t /= static_cast<double>(n);
   return total;
@@ -184,7 +200,14 @@ Personas findPersonas(const Eigen::MatrixXd& x, std::optional<int> k, const KMea
     }
     std::vector<Clustering> candidates;
     std::vector<Labelling> labellings;
-    for (int candidate = k_min; candidate <= last; ++candidate) candidates.push_back(kMeans(s.z, candidate, options));
+    {
+      // Each candidate k on a thread of its own (each seeds its own generator).
+      std::vector<std::future<Clustering>> runs;
+      for (int candidate = k_min; candidate <= last; ++candidate) {
+        runs.push_back(std::async(std::launch::async, [&s, &options, candidate] { return kMeans(s.z, candidate, options); }));
+      }
+      for (std::future<Clustering>& run : runs) candidates.push_back(run.get());
+    }
     for (const Clustering& c : candidates) labellings.push_back({&c.labels, c.k});
     p.silhouette_by_k = meanSilhouettes(s.z, labellings);
     p.silhouette = -std::numeric_limits<double>::infinity();

@@ -85,12 +85,13 @@ std::vector<Interval> bootstrapQuantileIntervals(std::span<const double> values,
   };
 
   std::mt19937_64 rng(options.seed);
+  const UniformBelow draw(n);
   std::vector<std::uint32_t> counts(n);
   std::vector<double> stat(needed.size());
   std::vector<std::vector<double>> resampled(ps.size(), std::vector<double>(static_cast<std::size_t>(options.resamples)));
   for (int b = 0; b < options.resamples; ++b) {
     std::fill(counts.begin(), counts.end(), 0U);
-    for (std::size_t i = 0; i < n; ++i) ++counts[uniformBelow(rng, n)];
+    for (std::size_t i = 0; i < n; ++i) ++counts[draw(rng)];
     // The resample sorted is sorted[j] repeated counts[j] times: its k-th order statistic is
     // sorted[j] at the first j whose cumulative count exceeds k.
     std::size_t j = 0;

@@ -27,6 +27,30 @@ void expectNumpyEqual(double ours, double numpy, const std::string& what) {
   EXPECT_NEAR(ours, numpy, 4e-16 * std::max(1.0, std::abs(numpy))) << what;
 }
 
+TEST(UniformBelow, TheRemainderWithoutDivisionIsTheDivisionsForEveryKindOfDivisor) {
+  std::mt19937_64 rng(11);
+  std::vector<std::uint64_t> divisors = {1, 2, 3, 5, 7, 10, 1000, 10000, 65535, 65536, 4294967295ULL, 4294967296ULL,
+                                         4294967297ULL, 1ULL << 63, (1ULL << 63) + 1, ~0ULL - 1, ~0ULL};
+  for (int i = 0; i < 50; ++i) divisors.push_back(rng() >> (rng() % 64));
+  for (const std::uint64_t n : divisors) {
+    if (n == 0) continue;
+    const UniformBelow draw(n);
+    std::vector<std::uint64_t> numerators = {0, 1, n - 1, n, n + 1, 2 * n, ~0ULL, ~0ULL - 1, ~0ULL - n};
+    for (int i = 0; i < 2000; ++i) numerators.push_back(rng());
+    for (const std::uint64_t r : numerators) ASSERT_EQ(draw.remainder(r), r % n) << r << " mod " << n;
+  }
+  // The draws of the class are those of rejection and `%`, draw for draw.
+  for (const std::uint64_t n : {1ULL, 3ULL, 400ULL, 10000ULL, (1ULL << 63) + 5}) {
+    std::mt19937_64 a(3), b(3);
+    const UniformBelow draw(n);
+    for (int i = 0; i < 10000; ++i) {
+      std::uint64_t r = b();
+      while (r < (0 - n) % n) r = b();
+      ASSERT_EQ(draw(a), r % n) << n;
+    }
+  }
+}
+
 TEST(FleetQuantile, EqualsNumpysLinearMethodOnTheReferencePopulations) {
   const auto populations = referencePopulations();
   const auto rows = ridescope::test::csvRows(referencePath("numpy_quantiles.csv"));
