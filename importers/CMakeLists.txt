@@ -43,6 +43,7 @@ add_library(ridescope_importers
   mat_writer.cpp
   file_hash.cpp
   fleet_profile.cpp
+  json_tree.cpp
   fleet_store.cpp
   fleet_store_groups.cpp
   fleet_summary.cpp

@@ -720,19 +720,34 @@ std::vector<VehicleAggregate> FleetStore::vehicles(const std::optional<std::vect
     // The vehicles of several groups (in the run) have their cells summed by GROUP BY; the
     // cells of a vehicle of one group are its sums already and are read as they are (a
     // fleet of single-ride vehicles has millions, and summing single rows costs SQLite
-    // four times reading them).
-    const QString in_run = only ? QStringLiteral(" AND c.group_id IN (SELECT group_id FROM run_groups)") : QString();
+    // four times reading them). The run's groups need naming only where the store holds
+    // others too, and the vehicles of one group setting apart only where there are others.
+    auto count = [this](const QString& sql) {
+      QSqlQuery n = impl_->run(sql);
+      return n.next() ? n.value(0).toLongLong() : 0;
+    };
+    const bool whole_store = !only || count(QStringLiteral("SELECT COUNT(*) FROM run_groups")) ==
+                                          count(QStringLiteral("SELECT COUNT(*) FROM profile_groups"));
+    const QString of_groups = whole_store ? QString() : QStringLiteral(" WHERE g.group_id IN (SELECT group_id FROM run_groups)");
     impl_->run(QStringLiteral("DELETE FROM run_merged"));
     impl_->run(QStringLiteral("INSERT INTO run_merged (vehicle_key) SELECT g.vehicle_key FROM profile_groups g%1 "
                               "GROUP BY g.vehicle_key HAVING COUNT(*) > 1")
-                   .arg(only ? QStringLiteral(" WHERE g.group_id IN (SELECT group_id FROM run_groups)") : QString()));
-    const QString sqls[] = {
-        QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, CAST(SUM(c.half_cycles) AS BIGINT) FROM group_rainflow c "
-                       "WHERE c.vehicle_key IN (SELECT vehicle_key FROM run_merged)%1 GROUP BY c.vehicle_key, c.component, c.cell")
-            .arg(in_run),
-        QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, c.half_cycles FROM group_rainflow c "
-                       "WHERE c.vehicle_key NOT IN (SELECT vehicle_key FROM run_merged)%1")
-            .arg(in_run)};
+                   .arg(of_groups));
+    const bool any_merged = count(QStringLiteral("SELECT COUNT(*) FROM run_merged")) > 0;
+    auto where = [&](const char* vehicles) {
+      QStringList conditions;
+      if (vehicles) conditions << QString::fromLatin1(vehicles);
+      if (!whole_store) conditions << QStringLiteral("c.group_id IN (SELECT group_id FROM run_groups)");
+      return conditions.isEmpty() ? QString() : QStringLiteral(" WHERE ") + conditions.join(QStringLiteral(" AND "));
+    };
+    QStringList sqls;
+    if (any_merged) {
+      sqls << QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, CAST(SUM(c.half_cycles) AS BIGINT) FROM group_rainflow c%1 "
+                             "GROUP BY c.vehicle_key, c.component, c.cell")
+                  .arg(where("c.vehicle_key IN (SELECT vehicle_key FROM run_merged)"));
+    }
+    sqls << QStringLiteral("SELECT c.vehicle_key, c.component, c.cell, c.half_cycles FROM group_rainflow c%1")
+                .arg(where(any_merged ? "c.vehicle_key NOT IN (SELECT vehicle_key FROM run_merged)" : nullptr));
     // The rows of one vehicle and component come together from SQLite, in any order from
     // PostgreSQL's hash aggregate: each matrix is sorted once read.
     std::int64_t last_key = -1;

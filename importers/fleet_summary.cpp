@@ -34,11 +34,20 @@ std::vector<double> valuesOf(const std::vector<VehicleFeatures>& vehicles, const
 }
 
 QJsonObject featuresJson(const std::vector<VehicleFeatures>& vehicles, const fleet::BootstrapOptions& bootstrap) {
-  QJsonObject out;
+  // Each feature's bootstrap on a thread of its own (each draws from its own seeded
+  // generator, so the numbers are those of one thread).
+  std::vector<std::future<fleet::FeatureSummary>> summaries;
   for (const std::string& name : fleetFeatureNames()) {
-    const std::vector<double> values = valuesOf(vehicles, name);
-    if (values.empty()) continue;
-    const fleet::FeatureSummary s = fleet::summariseFeature(values, bootstrap);
+    summaries.push_back(std::async(std::launch::async, [&vehicles, &bootstrap, name] {
+      const std::vector<double> values = valuesOf(vehicles, name);
+      return values.empty() ? fleet::FeatureSummary{} : fleet::summariseFeature(values, bootstrap);
+    }));
+  }
+  QJsonObject out;
+  for (std::size_t f = 0; f < summaries.size(); ++f) {
+    const std::string& name = fleetFeatureNames()[f];
+    const fleet::FeatureSummary s = summaries[f].get();
+    if (s.n == 0) continue;
     out.insert(q(name), QJsonObject{{QStringLiteral("n"), static_cast<qint64>(s.n)},
                                     {QStringLiteral("mean"), s.mean},
                                     {QStringLiteral("q50"), s.q50},

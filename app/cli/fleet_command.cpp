@@ -9,15 +9,18 @@
 #include "importers/fleet_store.h"
 #include "importers/fleet_summary.h"
 #include "importers/import_error.h"
+#include "importers/json_object.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <map>
+#include <mutex>
 #include <thread>
 
 namespace ridescope::cli {
@@ -48,6 +51,13 @@ QString readMeta(const QString& meta_path, std::vector<Input>& inputs) {
   if (file_col < 0 || id_col < 0) return QStringLiteral("%1:1: the header needs the columns file and vehicle_id").arg(meta_path);
   const QDir folder = QFileInfo(meta_path).absoluteDir();
   std::map<std::string, std::map<std::string, std::string>> fields_of;  // a vehicle's fields so far
+  // The inputs by their path as given and as an absolute path (a fleet has thousands).
+  std::multimap<QString, Input*> by_path;
+  for (Input& in : inputs) {
+    by_path.emplace(in.path, &in);
+    const QString absolute = QFileInfo(in.path).absoluteFilePath();
+    if (absolute != in.path) by_path.emplace(absolute, &in);
+  }
   for (qsizetype n = 1; n < lines.size(); ++n) {
     const QString line = lines[n].trimmed();
     if (line.isEmpty()) continue;
@@ -73,9 +83,11 @@ QString readMeta(const QString& meta_path, std::vector<Input>& inputs) {
       v.fields[field] = value;
     }
     bool named = false;
-    for (Input& in : inputs) {
-      if (in.path == file || QFileInfo(in.path).absoluteFilePath() == folder.absoluteFilePath(file)) {
-        in.vehicle = v;
+    const QString absolute = folder.absoluteFilePath(file);
+    for (const QString& key : absolute == file ? QStringList{file} : QStringList{file, absolute}) {
+      const auto [first, last] = by_path.equal_range(key);
+      for (auto it = first; it != last; ++it) {
+        it->second->vehicle = v;
         named = true;
       }
     }
@@ -114,6 +126,65 @@ bool analyseRides(const Context& ctx, std::vector<Input*>& rides, const QString&
   }
   return true;
 }
+
+bool isProfile(const Input& in) { return in.path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive); }
+
+// The profile.json files `files` read on all cores (one worker a core, each taking the next
+// file in the order given) while the caller ingests those read: a large fleet's files take
+// about as long to read as to store. Each file's profile, or the error that skips it.
+class ProfileReader {
+ public:
+  explicit ProfileReader(std::vector<Input*> files) : files_(std::move(files)), done_(files_.size(), 0) {
+    const std::size_t workers = std::min<std::size_t>(std::max(1U, std::thread::hardware_concurrency()), files_.size());
+    for (std::size_t w = 0; w < workers; ++w) pool_.emplace_back([this] { work(); });
+  }
+  ProfileReader(const ProfileReader&) = delete;
+  ProfileReader& operator=(const ProfileReader&) = delete;
+  ~ProfileReader() {
+    next_ = files_.size();  // the files not yet taken stay unread
+    for (std::thread& t : pool_) t.join();
+  }
+
+  // Returns once `in`, one of the files, is read; they are read in their order.
+  void wait(const Input* in) {
+    while (waited_ < files_.size() && files_[waited_] != in) ++waited_;
+    if (waited_ == files_.size()) return;
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [this] { return done_[waited_] != 0; });
+  }
+
+ private:
+  void work() {
+    for (std::size_t i = next_++; i < files_.size(); i = next_++) {
+      Input& in = *files_[i];
+      QFile f(in.path);
+      if (!f.open(QIODevice::ReadOnly)) {
+        in.error = QStringLiteral("%1: cannot open: %2").arg(in.path, f.errorString());
+      } else {
+        const QByteArray bytes = f.readAll();
+        try {
+          in.profile = parseFleetProfile(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                                         in.path.toStdString());
+        } catch (const std::exception& e) {
+          in.error = QString::fromStdString(e.what());
+        }
+      }
+      {
+        const std::lock_guard lock(mutex_);
+        done_[i] = 1;
+      }
+      ready_.notify_all();
+    }
+  }
+
+  std::vector<Input*> files_;
+  std::vector<char> done_;  // by file, under mutex_
+  std::atomic<std::size_t> next_{0};
+  std::size_t waited_ = 0;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<std::thread> pool_;
+};
 
 template <typename T>
 bool parseNumber(const Context& ctx, const QString& option, T& value) {
@@ -166,35 +237,10 @@ int fleetCommand(const Context& ctx) {
   const QString out_dir = a.value(QStringLiteral("--out"));
   if (!QDir().mkpath(out_dir)) return ctx.fail(kExitFailure, QStringLiteral("%1: cannot create the folder").arg(out_dir));
 
-  // Profiles are read here, on all cores (one worker a core, each taking the next file);
-  // ride logs are analysed on all cores.
-  std::vector<Input*> rides, profiles;
+  // Ride logs are analysed first, on all cores; profiles are read while they are ingested.
+  std::vector<Input*> rides;
   for (Input& in : inputs) {
-    (in.path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? profiles : rides).push_back(&in);
-  }
-  {
-    std::atomic<std::size_t> next{0};
-    auto read = [&profiles, &next] {
-      for (std::size_t i = next++; i < profiles.size(); i = next++) {
-        Input& in = *profiles[i];
-        QFile f(in.path);
-        if (!f.open(QIODevice::ReadOnly)) {
-          in.error = QStringLiteral("%1: cannot open: %2").arg(in.path, f.errorString());
-          continue;
-        }
-        const QByteArray bytes = f.readAll();
-        try {
-          in.profile = parseFleetProfile(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), in.path.toStdString());
-        } catch (const std::exception& e) {
-          in.error = QString::fromStdString(e.what());
-        }
-      }
-    };
-    const std::size_t workers = std::min<std::size_t>(std::max(1U, std::thread::hardware_concurrency()), profiles.size());
-    std::vector<std::thread> pool;
-    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(read);
-    read();
-    for (std::thread& t : pool) t.join();
+    if (!isProfile(in)) rides.push_back(&in);
   }
   try {
     if (!analyseRides(ctx, rides, out_dir)) return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
@@ -212,9 +258,15 @@ int fleetCommand(const Context& ctx) {
     std::vector<Input*> order;
     for (Input& in : inputs) order.push_back(&in);
     std::stable_sort(order.begin(), order.end(), [](const Input* x, const Input* y) { return x->vehicle.id < y->vehicle.id; });
+    std::vector<Input*> files;
+    for (Input* in : order) {
+      if (isProfile(*in)) files.push_back(in);
+    }
+    ProfileReader reader(files);
     std::vector<std::string> run;
     store.begin();
     for (Input* in : order) {
+      if (isProfile(*in)) reader.wait(in);
       if (!in->profile) continue;
       try {
         if (!store.ingest(*in->profile, in->vehicle.id, in->vehicle.fields)) {
@@ -255,7 +307,7 @@ int fleetCommand(const Context& ctx) {
   QJsonArray written;
   try {
     if (formats.contains(QStringLiteral("json"))) {
-      writeFileAtomically(path, QJsonDocument(fleet).toJson(QJsonDocument::Indented));
+      writeFileAtomically(path, readableJson(fleet));
       written.append(path);
     }
     const bool html = formats.contains(QStringLiteral("html")), pdf = formats.contains(QStringLiteral("pdf"));

@@ -88,9 +88,12 @@ add_executable(bench_fleet bench_fleet.cpp)
 target_link_libraries(bench_fleet PRIVATE ridescope::importers benchmark::benchmark Qt6::Core)
 ridescope_warnings(bench_fleet)
 
-# Ride logs analysed in parallel for ridescope fleet, on 1 and on 2 workers.
+# Ride logs analysed in parallel for ridescope fleet, on 1 and on 2 workers; and the whole
+# command on 10 000 profile.json files.
 if(RIDESCOPE_BUILD_GUI)
   add_executable(bench_fleet_rides bench_fleet_rides.cpp)
   target_link_libraries(bench_fleet_rides PRIVATE ridescope::app benchmark::benchmark)
   ridescope_warnings(bench_fleet_rides)
+  add_dependencies(bench_fleet_rides ridescope)
+  target_compile_definitions(bench_fleet_rides PRIVATE RIDESCOPE_EXECUTABLE="$<TARGET_FILE:ridescope>")
 endif()

@@ -25,7 +25,8 @@ set(ridescope_fuzzers
   scenario 4096
   labels 4096
   impact_model 4096
-  channel_map 4096)
+  channel_map 4096
+  fleet_profile 4096)
 
 find_program(RIDESCOPE_BASH bash REQUIRED)
 add_custom_target(fuzzers)  # every harness: `cmake --build DIR --target fuzzers`

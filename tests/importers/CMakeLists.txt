@@ -11,8 +11,9 @@ ridescope_gtest(test_mdf4_reader SANITIZE
   LIBS ridescope::importers)
 # MDF 4 files of an independent producer, mf4-rs (tests/data/mdf4/make_mf4rs.mjs).
 ridescope_gtest(test_mdf4_mf4rs SANITIZE SOURCES test_mdf4_mf4rs.cpp LIBS ridescope::importers)
+# Writers (GPX, readable JSON) and the fleet's fast JSON reader against Qt's.
 ridescope_gtest(test_writers SANITIZE
-  SOURCES test_gpx_writer.cpp test_json_writer.cpp
+  SOURCES test_gpx_writer.cpp test_json_writer.cpp test_json_tree.cpp
   LIBS ridescope::importers)
 # GPS tracks: GPX and NMEA against the files of gpxpy and pynmea2 (tests/data/gps).
 ridescope_gtest(test_gps_reader SANITIZE SOURCES test_gps_reader.cpp LIBS ridescope::importers)

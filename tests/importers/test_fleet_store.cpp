@@ -4,6 +4,7 @@
 
 #include "importers/fleet_profile.h"
 #include "importers/fleet_store.h"
+#include "importers/import_error.h"
 
 #include "../support/postgres_test_database.h"
 
@@ -12,6 +13,8 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -464,6 +467,39 @@ TEST(FleetProfileJson, ReadsTheMergeableAggregatesOfAProfile) {
   EXPECT_EQ(p.time_at_level.at("v_mps").seconds_us, (std::vector<std::int64_t>{100'250'000, 500'250'000}));
   ASSERT_EQ(p.rainflow.at("FYZ_rr").cells.size(), 1U);
   EXPECT_EQ(p.rainflow.at("FYZ_rr").cells[0].half_cycles, 3);
+}
+
+TEST(FleetProfileJson, NumbersAreTheNearestDoublesAsQtReadsThem) {
+  // A whole number beyond 64 bits (a pseudo-damage sum is one, and Qt writes it without an
+  // exponent) anywhere in the profile, and decimals that need every digit to round right.
+  const std::string values[] = {"0.1", "301.20000000000005", "2.2250738585072014e-308", "9007199254740993",
+                                "1.7976931348623157e308", "123456789.98765432123", "5e-324"};
+  for (const std::string& v : values) {
+    SCOPED_TRACE(v);
+    const std::string text = R"({"schema": "ridescope.profile/1", "software": {"input_sha256": ")" + std::string(64, 'c') +
+                             R"("}, "ride": {"duration_s": 1, "distance_m": 1, "pseudo_damage": 387735986256076800000},
+      "mass": {"estimate_kg": )" + v + R"(, "converged": true}})";
+    const FleetProfile p = parseFleetProfile(text, "p.json");
+    ASSERT_TRUE(p.mass_kg.has_value());
+    const QJsonObject qt = QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+    EXPECT_EQ(*p.mass_kg, qt[QStringLiteral("mass")][QStringLiteral("estimate_kg")].toDouble());
+  }
+}
+
+TEST(FleetProfileJson, TextThatIsNotJsonNamesTheLine) {
+  try {
+    parseFleetProfile("{\"schema\": \"ridescope.profile/1\",\n\"ride\": {\"duration_s\": 1,,}}", "p.json");
+    ADD_FAILURE() << "read";
+  } catch (const ImportError& e) {
+    EXPECT_EQ(e.file(), "p.json");
+    EXPECT_NE(std::string(e.what()).find("p.json:2: not JSON"), std::string::npos) << e.what();
+  }
+  try {
+    parseFleetProfile("[1, 2]", "p.json");
+    ADD_FAILURE() << "read";
+  } catch (const ImportError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a JSON object"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FleetProfileJson, ABadProfileNamesTheFileAndTheKey) {
