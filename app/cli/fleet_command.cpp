@@ -264,8 +264,16 @@ int fleetCommand(const Context& ctx) {
     }
     ProfileReader reader(files);
     std::vector<std::string> run;
+    // Progress as the profiles are read and stored; interrupted, the transaction is rolled
+    // back and the store is as it was.
+    const auto progress = ctx.progress(QStringLiteral("storing %1 profiles").arg(order.size()));
+    std::size_t stored = 0;
     store.begin();
     for (Input* in : order) {
+      if (!progress(static_cast<double>(stored++) / static_cast<double>(order.size()))) {
+        store.rollback();
+        return ctx.fail(kExitFailure, QStringLiteral("interrupted; nothing written"));
+      }
       if (isProfile(*in)) reader.wait(in);
       if (!in->profile) continue;
       try {
@@ -278,6 +286,7 @@ int fleetCommand(const Context& ctx) {
       }
     }
     store.commit();
+    progress(1.0);
     const std::vector<VehicleAggregate> vehicles = store.vehicles(a.has(QStringLiteral("--all")) ? std::nullopt : std::optional(run));
     fleet = fleetJson(vehicles, store.layout(), options);
     // Which profiles the numbers are of: the run's own, or the whole store's (--all), so

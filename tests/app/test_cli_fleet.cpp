@@ -109,6 +109,9 @@ TEST(CliFleet, AProfileIsCountedOnceAndARunSummarisesItsOwnInputs) {
   const auto again = runRidescope({QStringLiteral("fleet"), paths[1], paths[2], QStringLiteral("--out"), out});
   ASSERT_EQ(again.status, 0) << again.err.toStdString();
   EXPECT_TRUE(again.err.contains(QStringLiteral("in the store already"))) << again.err.toStdString();
+  // The storing's progress, into a pipe every 25 %, up to its end.
+  EXPECT_TRUE(again.err.contains(QStringLiteral("storing 2 profiles 0 %"))) << again.err.toStdString();
+  EXPECT_TRUE(again.err.contains(QStringLiteral("storing 2 profiles 100 %"))) << again.err.toStdString();
   const QJsonObject second = readJson(out + QStringLiteral("/fleet.json"));
   EXPECT_EQ(second[QStringLiteral("profiles")].toInt(), 2);
   EXPECT_EQ(second[QStringLiteral("scope")].toString(), QStringLiteral("run"));
