@@ -27,13 +27,12 @@ class Reader {
   }
   static std::string at(const std::string& path, std::size_t index) { return path + '[' + std::to_string(index) + ']'; }
 
-  static std::optional<Value> member(const Value& parent, std::string_view key) { return parent.member(key); }
   Value object(const Value& e, const std::string& path) const {
     if (!e.isObject()) fail(path, "expected an object");
     return e;
   }
   Value object(const Value& parent, const std::string& path, std::string_view key) const {
-    const auto e = member(parent, key);
+    const auto e = parent.member(key);
     if (!e) fail(join(path, key), "expected an object");
     return object(*e, join(path, key));
   }
@@ -42,7 +41,7 @@ class Reader {
     return e;
   }
   Value array(const Value& parent, const std::string& path, std::string_view key) const {
-    const auto e = member(parent, key);
+    const auto e = parent.member(key);
     if (!e) fail(join(path, key), "expected an array");
     return array(*e, join(path, key));
   }
@@ -53,7 +52,7 @@ class Reader {
     return e.number();
   }
   double number(const Value& parent, const std::string& path, std::string_view key) const {
-    const auto e = member(parent, key);
+    const auto e = parent.member(key);
     if (!e) fail(join(path, key), "expected a number");
     return number(*e, [&] { return join(path, key); });
   }
@@ -62,7 +61,7 @@ class Reader {
     return std::string(e.text());
   }
   std::string text(const Value& parent, const std::string& path, std::string_view key) const {
-    const auto e = member(parent, key);
+    const auto e = parent.member(key);
     if (!e) fail(join(path, key), "expected a string");
     return text(*e, join(path, key));
   }
@@ -102,7 +101,7 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
   const Reader r(source);
   const Value root = tree.root();
   {
-    const auto schema = Reader::member(root, "schema");
+    const auto schema = root.member("schema");
     if (!schema || !schema->isString() || schema->text() != kProfileSchema) {
       r.fail("schema", std::string("expected \"") + kProfileSchema + "\"");
     }
@@ -111,24 +110,24 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
   const Value software = r.object(root, {}, "software");
   p.input_sha256 = r.text(software, "software", "input_sha256");
   if (p.input_sha256.size() != 64) r.fail("software.input_sha256", "expected 64 hexadecimal digits");
-  if (Reader::member(software, "version")) p.software_version = r.text(software, "software", "version");
+  if (software.member("version")) p.software_version = r.text(software, "software", "version");
   const Value ride = r.object(root, {}, "ride");
   p.duration_us = toFixed(r.number(ride, "ride", "duration_s"), kStoreMicrosecondsPerSecond);
   p.distance_mm = toFixed(r.number(ride, "ride", "distance_m"), kStoreMillimetresPerMetre);
 
-  if (Reader::member(root, "mass")) {
+  if (root.member("mass")) {
     const Value mass = r.object(root, {}, "mass");
-    const auto converged = Reader::member(mass, "converged");
+    const auto converged = mass.member("converged");
     if (!converged || !converged->isBool()) r.fail("mass.converged", "expected true or false");
     const double kg = r.number(mass, "mass", "estimate_kg");
     if (converged->boolean()) p.mass_kg = kg;
   }
-  if (Reader::member(root, "hilliness")) {
+  if (root.member("hilliness")) {
     const Value h = r.object(root, {}, "hilliness");
     p.hp_mm = toFixed(r.number(h, "hilliness", "hp_m"), kStoreMillimetresPerMetre);
     p.hn_mm = toFixed(r.number(h, "hilliness", "hn_m"), kStoreMillimetresPerMetre);
   }
-  if (Reader::member(root, "curves")) {
+  if (root.member("curves")) {
     double curviness = 0.0;
     std::size_t i = 0;
     r.array(r.object(root, {}, "curves"), "curves", "events").forEachElement([&](const Value& e) {
@@ -137,7 +136,7 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
     });
     p.curviness_urad = toFixed(curviness, kStoreMicroradiansPerRadian);
   }
-  if (Reader::member(root, "impacts")) {
+  if (root.member("impacts")) {
     p.mild_events = 0;
     p.severe_events = 0;
     std::size_t i = 0;
@@ -153,13 +152,13 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
       }
     });
   }
-  if (Reader::member(root, "roughness")) {
+  if (root.member("roughness")) {
     r.object(r.object(root, {}, "roughness"), "roughness", "distance_m").forEachMember([&](std::string_view name, const Value& v) {
       const std::string key(name);
       p.class_distance_mm[key] = toFixed(r.number(v, [&] { return Reader::join("roughness.distance_m", key); }), kStoreMillimetresPerMetre);
     });
   }
-  if (Reader::member(root, "time_at_level")) {
+  if (root.member("time_at_level")) {
     r.object(root, {}, "time_at_level").forEachMember([&](std::string_view name, const Value& v) {
       const std::string key(name);
       const std::string path = Reader::join("time_at_level", key);
@@ -171,7 +170,7 @@ FleetProfile parseFleetProfile(std::string_view text, const std::string& source)
       p.time_at_level[key] = std::move(l);
     });
   }
-  if (Reader::member(root, "loads")) {
+  if (root.member("loads")) {
     r.object(r.object(root, {}, "loads"), "loads", "rainflow").forEachMember([&](std::string_view name, const Value& v) {
       const std::string key(name);
       const std::string path = Reader::join("loads.rainflow", key);

@@ -11,7 +11,8 @@
 namespace ridescope::fleet_store_detail {
 namespace {
 
-// A class, variable or component name goes into SQL text: letters, digits and '_' only.
+// A class, variable or component name of the store: letters, digits and '_' only, so that a
+// space ends it in encodeAggregates' text and it reads the same in every database.
 bool plainName(const std::string& name) {
   return !name.empty() && name.size() <= 64 &&
          std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });

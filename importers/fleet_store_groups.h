@@ -17,7 +17,7 @@ namespace ridescope::fleet_store_detail {
 
 // The store's layout with what `profile` adds to it (a variable or component the store has
 // not seen), and those additions as fleet_meta rows (key, value). Throws FleetProfileRefused
-// for a name that is not plain (it goes into SQL text), edges or bins that differ from the
+// for a name that is not plain (letters, digits, _), edges or bins that differ from the
 // store's, or a cell outside its bins; naming the profile's key.
 struct LayoutCheck {
   FleetLayout layout;

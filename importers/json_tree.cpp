@@ -2,20 +2,18 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
 #include <system_error>
 
 namespace ridescope::json {
 
 std::optional<Value> Value::member(std::string_view key) const {
-  std::optional<Value> found;
-  if (!isObject()) return found;
+  if (!isObject()) return std::nullopt;
   std::uint32_t i = index_ + 1;
   for (std::uint32_t k = 0; k < size(); ++k) {
     if (tree_->nodes_[i].text == key) return Value(*tree_, i + 1);
     i = tree_->nodes_[i + 1].end;
   }
-  return found;
+  return std::nullopt;
 }
 
 namespace {
