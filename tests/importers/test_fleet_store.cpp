@@ -245,6 +245,46 @@ TEST_P(FleetStoreTest, ARolledBackRunLeavesNothing) {
   EXPECT_EQ(v[0].fields.at("region"), "US");
 }
 
+// A group's rows go in as statements of 1000, 256, 64, 16, 4 and 1 rows: a matrix of 1 341
+// cells takes every one of them (1000 + 256 + 64 + 16 + 4 + 1), and its cells come back
+// summed, in order, whether the vehicle is of one group (read as stored) or of two (summed
+// by GROUP BY), in the whole store and in a run of part of it.
+TEST_P(FleetStoreTest, AMatrixOfEveryStatementSizeComesBackSummed) {
+  FleetStore store(url_);
+  auto big = [](const std::string& sha, std::int64_t scale) {
+    FleetProfile p = profile(sha, 1'000'000, 1'000'000);
+    FleetProfile::Rainflow rf;
+    rf.bins = 40;
+    rf.lower_N = 0.0;
+    rf.upper_N = 24000.0;
+    for (int c = 0; c < 1341; ++c) rf.cells.push_back({c / 40, c % 40, scale * (1 + c % 7)});
+    p.rainflow["FYZ_rr"] = rf;
+    return p;
+  };
+  store.begin();
+  ASSERT_TRUE(store.ingest(big("1", 1), "one", {}));
+  ASSERT_TRUE(store.ingest(big("2", 1), "two", {}));
+  store.commit();
+  store.begin();
+  ASSERT_TRUE(store.ingest(big("3", 10), "two", {}));  // a second group of vehicle "two"
+  store.commit();
+  for (const auto& only : {std::optional<std::vector<std::string>>{},
+                           std::optional<std::vector<std::string>>{{std::string(63, '0') + "1", std::string(63, '0') + "3"}}}) {
+    const auto v = store.vehicles(only);
+    ASSERT_EQ(v.size(), 2U);
+    const std::vector<RainflowCellSum>& one = v[0].half_cycles.at("FYZ_rr");
+    const std::vector<RainflowCellSum>& two = v[1].half_cycles.at("FYZ_rr");
+    ASSERT_EQ(one.size(), 1341U);
+    ASSERT_EQ(two.size(), 1341U);
+    for (int c = 0; c < 1341; ++c) {
+      ASSERT_EQ(one[static_cast<std::size_t>(c)], (RainflowCellSum{c, 1 + c % 7})) << c;
+      // Both groups in the whole store (1 + 10 times), the second alone in the run.
+      const std::int64_t times = only ? 10 : 11;
+      ASSERT_EQ(two[static_cast<std::size_t>(c)], (RainflowCellSum{c, times * (1 + c % 7)})) << c;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Databases, FleetStoreTest, ::testing::Values("sqlite", "postgresql"),
                          [](const auto& info) { return std::string(info.param); });
 
